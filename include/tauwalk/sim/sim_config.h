@@ -1,0 +1,24 @@
+// Every tunable of a run, with its units and default. The defaults are the model of DESIGN.md.
+#pragma once
+
+#include "tauwalk/affordance/affordance.h"
+#include "tauwalk/gait/gait_config.h"
+#include "tauwalk/perception/perception.h"
+#include "tauwalk/steering/steering.h"
+
+namespace tauwalk::sim {
+
+struct SimConfig {
+  double dt_s = 1.0 / 60.0;   // Fixed step; also the perception update interval. [s] (0, 0.1]
+  // Give up after this long. 0: 30 s plus three times the straight-line walking time. [s] [>= 0]
+  double max_time_s = 0.0;
+  perception::PerceptionConfig perception;
+  affordance::AffordanceConfig affordance;
+  steering::SteeringConfig steering;
+  gait::GaitConfig gait;
+};
+
+// Checks the ranges above; errors name the field.
+Status ValidateConfig(const SimConfig& config);
+
+}  // namespace tauwalk::sim

@@ -1,0 +1,1 @@
+// affordance — to be written

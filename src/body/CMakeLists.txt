@@ -1,0 +1,3 @@
+tauwalk_module(body
+  SOURCES body.cc
+  DEPENDS tauwalk::core tauwalk::scene)

@@ -1,0 +1,3 @@
+tauwalk_module(core
+  SOURCES assert.cc result.cc
+  DEPENDS Eigen3::Eigen)

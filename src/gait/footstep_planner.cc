@@ -1,0 +1,1 @@
+// footstep_planner — to be written

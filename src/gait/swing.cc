@@ -1,0 +1,1 @@
+// swing — to be written

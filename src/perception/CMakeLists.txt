@@ -1,0 +1,3 @@
+tauwalk_module(perception
+  SOURCES perception.cc
+  DEPENDS tauwalk::core tauwalk::world)

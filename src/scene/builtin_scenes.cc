@@ -1,0 +1,1 @@
+// builtin_scenes — to be written

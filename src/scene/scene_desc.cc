@@ -1,0 +1,1 @@
+// scene_desc — to be written

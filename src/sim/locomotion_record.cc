@@ -1,0 +1,1 @@
+// locomotion_record — to be written

@@ -1,0 +1,1 @@
+// sim_config — to be written

@@ -1,0 +1,3 @@
+tauwalk_module(world
+  SOURCES obstacle.cc world.cc
+  DEPENDS tauwalk::core tauwalk::scene)

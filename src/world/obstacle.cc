@@ -1,0 +1,1 @@
+// obstacle — to be written

@@ -1,0 +1,6 @@
+# Tests mirror the modules; each folder lists its own test sources.
+foreach(dir core scene world body perception affordance steering gait sim eval io scenarios cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
