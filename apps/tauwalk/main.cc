@@ -1,1 +1,115 @@
-int main() { return 0; }
+// The command line of `tauwalk`: subcommands, options and their ranges. Each command lives in its
+// own file (commands.h); this file only parses and dispatches, and maps parse errors to exit
+// code 2.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "diagnostics.h"
+#include "exit_codes.h"
+
+namespace tauwalk::cli {
+namespace {
+
+constexpr const char* kDescription =
+    "tauwalk: virtual humans walking through clutter. Small obstacles are stepped over or walked "
+    "around as they are met, decided from time-to-contact and body-scaled heights.";
+constexpr const char* kFooter =
+    "Exit codes: 0 done; 1 the run or writing its output failed; 2 bad input or usage.";
+
+// CLI::Range lets NaN through (every comparison with it is false); this check rejects it. Its empty
+// description keeps the help text to the Range.
+const CLI::Validator kFinite(
+    [](std::string& input) -> std::string {
+      double value = 0.0;
+      if (!CLI::detail::lexical_cast(input, value) || !std::isfinite(value)) {
+        return "Value " + input + " is not a finite number";
+      }
+      return {};
+    },
+    "");
+
+void AddRunOptions(CLI::App& run, RunOptions& options) {
+  sim::SimConfig& config = options.config;
+  run.add_option("scene", options.scene_path,
+                 "Scene file (tauwalk.scene/1 JSON); without one, the built-in street");
+  run.add_option(
+         "-o,--output", options.output_dir,
+         "Output folder; created with its parents, replaced as a whole once the run is done")
+      ->capture_default_str();
+  run.add_option("--dt", config.dt_s, "Fixed simulation step [s]")
+      ->check(CLI::Range(0.0001, 0.1))
+      ->check(kFinite)
+      ->capture_default_str();
+  run.add_option("--fov-deg", config.perception.field_of_view_deg, "Horizontal field of view [deg]")
+      ->check(CLI::Range(1.0, 360.0))
+      ->check(kFinite)
+      ->capture_default_str();
+  run.add_option("--view-range", config.perception.range_m, "Farthest distance perceived [m]")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->check(kFinite)
+      ->capture_default_str();
+  run.add_option("--max-time", config.max_time_s,
+                 "Give up after this long [s]; 0: 30 s plus three times the straight-line time")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->check(kFinite)
+      ->capture_default_str();
+  run.add_flag("-q,--quiet", options.quiet, "Print nothing on stdout (errors still go to stderr)");
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app(kDescription, "tauwalk");
+  app.set_version_flag("--version", std::string("tauwalk ") + TAUWALK_VERSION);
+  app.require_subcommand(1);
+  app.footer(kFooter);
+
+  RunOptions run_options;
+  CLI::App* run = app.add_subcommand(
+      "run", "Walk every actor of a scene; write trace.json, metrics.json and scene.json");
+  AddRunOptions(*run, run_options);
+
+  std::vector<std::string> validate_files;
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check scene files and report every error in each");
+  validate->add_option("files", validate_files, "Scene files (tauwalk.scene/1 JSON)")->required();
+
+  std::string scene_name;
+  CLI::App* scene =
+      app.add_subcommand("scene", "Print a built-in scene as tauwalk.scene/1 JSON, to start from");
+  scene->add_option("name", scene_name, "Built-in scene")
+      ->required()
+      ->check(CLI::IsMember(BuiltinSceneNames()));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Help and version are "errors" with code 0; every other parse error is a usage error.
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+
+  if (run->parsed()) return RunCommand(run_options);
+  if (validate->parsed()) return ValidateCommand(validate_files);
+  if (scene->parsed()) return SceneCommand(scene_name);
+  return kExitBadInput;  // require_subcommand(1) makes this unreachable.
+}
+
+}  // namespace
+}  // namespace tauwalk::cli
+
+int main(int argc, char** argv) {
+  // The library does not throw across its API; this is the last guard against a bug (or bad_alloc)
+  // ending the process without a message.
+  try {
+    return tauwalk::cli::Main(argc, argv);
+  } catch (const std::exception& e) {
+    tauwalk::cli::PrintError(fmt::format("internal error: {}", e.what()));
+  } catch (...) {
+    tauwalk::cli::PrintError("internal error");
+  }
+  return tauwalk::cli::kExitFailure;
+}

@@ -1,4 +1,4 @@
 tauwalk_module(io
-  SOURCES trace_json.cc metrics_json.cc output_dir.cc
+  SOURCES json_format.cc trace_json.cc metrics_json.cc output_dir.cc
   DEPENDS tauwalk::core tauwalk::world tauwalk::sim tauwalk::eval
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -1,1 +1,105 @@
-// metrics_json — to be written
+#include "tauwalk/io/metrics_json.h"
+
+#include "io/json_format.h"
+
+namespace tauwalk::io {
+namespace {
+
+using internal::Json;
+using internal::Number;
+using internal::SummaryJson;
+
+constexpr const char* kMetricsFormat = "tauwalk.metrics/1";
+
+Json GaitJson(const eval::GaitFigures& gait) {
+  Json json = Json::object();
+  json["steps"] = gait.steps;
+  json["distance_m"] = Number(gait.distance_m);
+  json["walking_time_s"] = Number(gait.walking_time_s);
+  json["speed_mps"] = Number(gait.speed_mps);
+  json["cadence_steps_per_min"] = Number(gait.cadence_steps_per_min);
+  json["step_length_median_m"] = Number(gait.step_length_median_m);
+  json["step_length_min_m"] = Number(gait.step_length_min_m);
+  json["step_length_max_m"] = Number(gait.step_length_max_m);
+  json["step_width_median_m"] = Number(gait.step_width_median_m);
+  json["stance_fraction"] = Number(gait.stance_fraction);
+  json["double_support_fraction"] = Number(gait.double_support_fraction);
+  return json;
+}
+
+// As in trace.json: a crossing with only one swing over the obstacle has null trail fields.
+Json CrossingJson(const eval::CrossingFigures& crossing) {
+  const bool has_trail = crossing.trail_step >= 0;
+  Json json = Json::object();
+  json["obstacle"] = crossing.obstacle_name;
+  json["obstacle_height_m"] = Number(crossing.obstacle_height_m);
+  json["lead_step"] = crossing.lead_step >= 0 ? Json(crossing.lead_step) : Json();
+  json["trail_step"] = has_trail ? Json(crossing.trail_step) : Json();
+  json["lead_fraction"] = Number(crossing.lead_fraction);
+  json["trail_fraction"] = has_trail ? Number(crossing.trail_fraction) : Json();
+  json["lead_clearance_m"] = Number(crossing.lead_clearance_m);
+  json["trail_clearance_m"] = has_trail ? Number(crossing.trail_clearance_m) : Json();
+  json["adjusted_steps_before"] = crossing.adjusted_steps_before;
+  return json;
+}
+
+Json ContactJson(const eval::Contact& contact) {
+  Json json = Json::object();
+  json["obstacle"] = contact.obstacle_name;
+  json["kind"] = eval::ContactKindName(contact.kind);
+  json["t_s"] = Number(contact.t_s);
+  json["depth_m"] = Number(contact.depth_m);
+  return json;
+}
+
+Json LeadTrail(const eval::Summary& lead, const eval::Summary& trail) {
+  Json json = Json::object();
+  json["lead"] = SummaryJson(lead);
+  json["trail"] = SummaryJson(trail);
+  return json;
+}
+
+Json ActorJson(const eval::ActorMetrics& actor) {
+  Json crossings = Json::array();
+  for (const eval::CrossingFigures& crossing : actor.crossings) {
+    crossings.push_back(CrossingJson(crossing));
+  }
+  Json contacts = Json::array();
+  for (const eval::Contact& contact : actor.contacts) contacts.push_back(ContactJson(contact));
+
+  Json json = Json::object();
+  json["id"] = actor.id;
+  json["reached_goal"] = actor.reached_goal;
+  json["time_s"] = Number(actor.time_s);
+  json["goal_distance_m"] = Number(actor.goal_distance_m);
+  json["gait"] = GaitJson(actor.gait);
+  json["step_overs"] = actor.step_overs;
+  json["walk_arounds"] = actor.walk_arounds;
+  json["crossings"] = std::move(crossings);
+  json["crossing_fractions"] = LeadTrail(actor.lead_fraction, actor.trail_fraction);
+  json["clearances_m"] = LeadTrail(actor.lead_clearance_m, actor.trail_clearance_m);
+  json["normal_swing_min_clearance_m"] = Number(actor.normal_swing_min_clearance_m);
+  json["walk_around_min_side_clearance_m"] = Number(actor.walk_around_min_side_clearance_m);
+  json["contacts"] = std::move(contacts);
+  return json;
+}
+
+}  // namespace
+
+std::string MetricsToJson(const eval::RunMetrics& metrics) {
+  Json actors = Json::array();
+  for (const eval::ActorMetrics& actor : metrics.actors) actors.push_back(ActorJson(actor));
+
+  Json json = Json::object();
+  json["format"] = kMetricsFormat;
+  json["actors_reached_goal"] = metrics.actors_reached_goal;
+  json["step_overs"] = metrics.step_overs;
+  json["walk_arounds"] = metrics.walk_arounds;
+  json["contacts"] = metrics.contacts;
+  json["crossing_fractions"] = LeadTrail(metrics.lead_fraction, metrics.trail_fraction);
+  json["clearances_m"] = LeadTrail(metrics.lead_clearance_m, metrics.trail_clearance_m);
+  json["actors"] = std::move(actors);
+  return internal::Dump(json);
+}
+
+}  // namespace tauwalk::io

@@ -1,1 +1,58 @@
-// sim_config — to be written
+#include "tauwalk/sim/sim_config.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace tauwalk::sim {
+namespace {
+
+struct RangeCheck {
+  const char* path;
+  double value;
+  double lo;
+  double hi;
+  bool lo_open;
+};
+
+}  // namespace
+
+Status ValidateConfig(const SimConfig& c) {
+  const RangeCheck checks[] = {
+      {"dt_s", c.dt_s, 0.0, 0.1, true},
+      {"max_time_s", c.max_time_s, 0.0, 1e6, false},
+      {"perception.field_of_view_deg", c.perception.field_of_view_deg, 0.0, 360.0, true},
+      {"perception.range_m", c.perception.range_m, 0.0, 1000.0, true},
+      {"affordance.max_height_over_leg", c.affordance.max_height_over_leg, 0.0, 0.88, true},
+      {"affordance.decision_tau_s", c.affordance.decision_tau_s, 0.0, 20.0, true},
+      {"steering.side_clearance_m", c.steering.side_clearance_m, 0.0, 5.0, false},
+      {"steering.onset_tau_s", c.steering.onset_tau_s, 0.0, 20.0, true},
+      {"steering.max_turn_per_step_deg", c.steering.max_turn_per_step_deg, 0.0, 90.0, true},
+      {"steering.max_deviation_deg", c.steering.max_deviation_deg, 0.0, 180.0, true},
+      {"steering.waypoint_radius_m", c.steering.waypoint_radius_m, 0.0, 10.0, true},
+      {"steering.low_obstacle_margin_m", c.steering.low_obstacle_margin_m, 0.0, 1.0, false},
+      {"gait.lead_fraction", c.gait.lead_fraction, 0.0, 1.0, true},
+      {"gait.trail_fraction", c.gait.trail_fraction, 0.0, 1.0, true},
+      {"gait.fraction_tolerance", c.gait.fraction_tolerance, 0.0, 0.5, true},
+      {"gait.min_step_ratio", c.gait.min_step_ratio, 0.0, 1.0, true},
+      {"gait.max_step_ratio", c.gait.max_step_ratio, 1.0, 3.0, false},
+      {"gait.look_ahead_steps", c.gait.look_ahead_steps, 0.0, 10.0, true},
+      {"gait.normal_clearance_over_leg", c.gait.normal_clearance_over_leg, 0.0, 0.2, true},
+      {"gait.lead_clearance_over_leg", c.gait.lead_clearance_over_leg, 0.0, 1.0, true},
+      {"gait.trail_clearance_over_leg", c.gait.trail_clearance_over_leg, 0.0, 1.0, true},
+      {"gait.edge_margin_m", c.gait.edge_margin_m, 0.0, 0.5, false},
+  };
+  std::vector<Error> errors;
+  for (const RangeCheck& r : checks) {
+    const bool above_lo = r.lo_open ? r.value > r.lo : r.value >= r.lo;
+    if (!std::isfinite(r.value) || !above_lo || r.value > r.hi) {
+      errors.push_back(Error{ErrorCode::kInvalidValue, "", r.path,
+                             std::string("expected a value in ") + (r.lo_open ? "(" : "[") +
+                                 std::to_string(r.lo) + ", " + std::to_string(r.hi) + "], got " +
+                                 std::to_string(r.value)});
+    }
+  }
+  return errors;
+}
+
+}  // namespace tauwalk::sim

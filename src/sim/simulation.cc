@@ -1,1 +1,59 @@
-// simulation — to be written
+#include "tauwalk/sim/simulation.h"
+
+#include <cmath>
+#include <vector>
+
+#include "sim/walker.h"
+
+namespace tauwalk::sim {
+
+Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
+                           const SimConfig& config) {
+  if (Status s = ValidateConfig(config); !s.ok()) return s.errors();
+  std::vector<body::Body> bodies;
+  std::vector<Error> errors;
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    const scene::ActorDesc& a = scene.actors[i];
+    Result<body::Body> body = body::MakeBody(a.height, a.speed, a.body);
+    if (!body.ok()) {
+      for (Error e : body.errors()) {
+        e.path = "/actors/" + std::to_string(i) + e.path;
+        errors.push_back(std::move(e));
+      }
+      continue;
+    }
+    bodies.push_back(std::move(body).value());
+  }
+  if (!errors.empty()) return errors;
+
+  std::vector<Walker> walkers;
+  walkers.reserve(scene.actors.size());
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    walkers.emplace_back(ActorId(static_cast<std::uint32_t>(i)), scene.actors[i], bodies[i], world,
+                         config);
+  }
+  // Fixed steps counted in integers, so that time does not drift with accumulated rounding.
+  // Actors do not yet see each other, so each one's update reads only the world and its own state:
+  // the result cannot depend on the order in which they are updated.
+  const double dt = config.dt_s;
+  std::int64_t tick = 0;
+  double t = 0.0;
+  for (;;) {
+    bool all_done = true;
+    for (Walker& w : walkers) {
+      w.Tick(t, dt);
+      all_done = all_done && w.done();
+    }
+    if (all_done) break;
+    ++tick;
+    t = static_cast<double>(tick) * dt;
+  }
+  RunRecord run;
+  run.scene_name = scene.name;
+  run.dt_s = dt;
+  run.actors.reserve(walkers.size());
+  for (Walker& w : walkers) run.actors.push_back(w.TakeRecord(t));
+  return run;
+}
+
+}  // namespace tauwalk::sim

@@ -26,19 +26,29 @@ struct SteeringConfig {
   double max_deviation_deg = 100.0;
   // A waypoint counts as visited within this distance. [m] (0, 10]
   double waypoint_radius_m = 0.5;
+  // Kept between the feet and a low obstacle (below the knee) that is walked around. [m] [>= 0]
+  double low_obstacle_margin_m = 0.10;
 };
 
-// What the steering layer needs to know about one obstacle to avoid.
-struct Avoid {
-  ObstacleId obstacle;
-};
+// How far the walking line must stay from an obstacle: the body's side plus side_clearance_m for an
+// obstacle above the knee, the feet plus low_obstacle_margin_m for one below it. [m]
+double RequiredClearance(const world::Obstacle& obstacle, const body::Body& body,
+                         const SteeringConfig& config);
 
-// Picks the heading for the coming step: the direction closest to `target_direction` along which
-// the body, for `look_ahead_m`, keeps `side_clearance_m` from every obstacle in `avoid`, turned
-// toward by at most max_turn_per_step_deg from `current_heading`. Ties go to the smaller deviation,
-// then to the left. Returns the unit heading.
+// True when walking from `position` along the unit `direction` for `look_ahead_m` keeps the required
+// clearance from every obstacle in `avoid` (or, for one already closer than that, does not get
+// closer to it).
+bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid,
+                 const Vec2& position, const Vec2& direction, double look_ahead_m,
+                 const body::Body& body, const SteeringConfig& config);
+
+// Picks the heading for the coming step: the direction closest to `target_direction` whose path is
+// clear (PathIsClear), then turned toward from `current_heading` by at most max_turn_per_step_deg.
+// Ties go to the left (a positive yaw). `clear`, if given, says whether any direction within
+// max_deviation_deg was clear; when none is, the current heading is kept.
 Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
                    const Vec2& position, const Vec2& current_heading, const Vec2& target_direction,
-                   double look_ahead_m, const body::Body& body, const SteeringConfig& config);
+                   double look_ahead_m, const body::Body& body, const SteeringConfig& config,
+                   bool* clear = nullptr);
 
 }  // namespace tauwalk::steering

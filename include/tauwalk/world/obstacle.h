@@ -19,6 +19,7 @@ struct Interval {
   double mid() const { return 0.5 * (lo + hi); }
 };
 
+// Fields marked (boxes) or (cylinders) are 0 for the other shape.
 struct Obstacle {
   ObstacleId id;
   std::string name;                   // The scene's id string.
@@ -36,9 +37,16 @@ struct Obstacle {
   double BoundingRadius() const;
 };
 
+// The runtime obstacle for a validated description: yaw converted to radians, `planned` from
+// desc.planned or, when unset, the DESIGN.md default (both footprint extents >= 1 m; a cylinder's
+// extents are its diameter).
 Obstacle MakeObstacle(const scene::ObstacleDesc& desc, ObstacleId id);
 
-// True when `p` lies within the footprint grown by `pad` (a rounded box for boxes). [m]
+// In the functions below, boundaries belong to the footprint (closed sets), `dir` must be finite
+// and non-zero, and t is the line parameter of origin + t * dir (a distance in metres when dir is
+// unit length). Lateral offsets are always in metres.
+
+// True when `p` lies within the footprint grown by `pad` (a rounded box for boxes). [m] [>= 0]
 bool Contains(const Obstacle& o, const Vec2& p, double pad = 0.0);
 
 // Horizontal distance from `p` to the footprint; 0 inside. [m]
@@ -47,15 +55,17 @@ double DistanceTo(const Obstacle& o, const Vec2& p);
 // The point of the footprint nearest to `p` (p itself when inside).
 Vec2 ClosestPoint(const Obstacle& o, const Vec2& p);
 
-// Where the line origin + t * dir (dir unit length) runs inside the footprint grown by `pad`: the
-// interval of t, or nothing when the line misses it. For a walking line this is the obstacle's
-// near edge (lo), far edge (hi) and depth along the walking direction (hi - lo).
+// Where the line origin + t * dir runs inside the footprint grown by `pad` ([m] [>= 0]; a rounded
+// box for boxes): the interval of t (t may be negative; lo == hi when the line only touches it), or
+// nothing when the line misses it. For a walking line this is the obstacle's near edge (lo), far
+// edge (hi) and depth along the walking direction (hi - lo).
 std::optional<Interval> LineChord(const Obstacle& o, const Vec2& origin, const Vec2& dir,
                                   double pad = 0.0);
 
-// The part of the footprint inside the strip |lateral| <= half_width around the line
-// origin + t * dir, as an interval of t (its nearest and farthest points along the line), or nothing.
-// A foot or a body of that half width walking the line meets the obstacle over exactly this interval.
+// The part of the footprint inside the strip |lateral| <= half_width ([m] [>= 0]) around the line
+// origin + t * dir, as an interval of t (its nearest and farthest points along the line), or
+// nothing. A foot or a body of that half width walking the line meets the obstacle over exactly
+// this interval.
 std::optional<Interval> StripInterval(const Obstacle& o, const Vec2& origin, const Vec2& dir,
                                       double half_width);
 

@@ -14,16 +14,19 @@ namespace tauwalk::world {
 
 class World {
  public:
-  // `scene` must have passed scene::ValidateScene.
+  // `scene` must have passed scene::ValidateScene. Obstacle ids are indices in scene order.
   explicit World(const scene::SceneDesc& scene);
 
   std::span<const Obstacle> obstacles() const { return obstacles_; }
+  // Asserts that `id` is valid and belongs to this world.
   const Obstacle& obstacle(ObstacleId id) const;
-  // The obstacle with the scene id `name`, or an invalid id.
+  // The obstacle with the scene id `name`, or an invalid id. (The lowest id if names repeat.)
   ObstacleId Find(std::string_view name) const;
 
   // Appends to `out` (caller-owned, cleared first) every obstacle whose footprint may lie within
-  // `radius` of `center` (a superset: test the geometry after). Deterministic order: by id.
+  // `radius` of `center` (a superset: test the geometry after). Deterministic order: by id, each id
+  // once. Allocates only to grow `out`; safe to call from many threads at once.
+  // `center` finite, `radius` [m] [>= 0].
   void QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>& out) const;
 
  private:
@@ -31,7 +34,14 @@ class World {
     std::uint32_t first = 0;  // into cell_items_
     std::uint32_t count = 0;
   };
+  // Axis-aligned bounding box of a footprint. [m] [world]
+  struct Bounds {
+    Vec2 lo = Vec2::Zero();
+    Vec2 hi = Vec2::Zero();
+  };
   std::vector<Obstacle> obstacles_;
+  std::vector<Bounds> bounds_;       // per obstacle, by id
+  std::vector<ObstacleId> by_name_;  // ids sorted by (name, id), for Find
   Vec2 grid_origin_ = Vec2::Zero();
   double cell_size_ = 4.0;
   int grid_w_ = 0;

@@ -1,0 +1,26 @@
+#include "scene_input.h"
+
+#include <fmt/core.h>
+
+#include "tauwalk/scene/builtin_scenes.h"
+#include "tauwalk/scene/scene_loader.h"
+
+namespace tauwalk::cli {
+
+Result<scene::SceneDesc> LoadSceneInput(const std::string& path) {
+  if (!path.empty()) return scene::LoadSceneFile(path);
+  scene::SceneDesc street = scene::StreetScene();
+  if (Status status = scene::ValidateScene(street, kBuiltinStreetName); !status.ok()) {
+    return status.errors();
+  }
+  return street;
+}
+
+std::string DescribeCounts(const scene::SceneDesc& scene) {
+  const std::size_t obstacles = scene.obstacles.size();
+  const std::size_t actors = scene.actors.size();
+  return fmt::format("{} obstacle{}, {} actor{}", obstacles, obstacles == 1 ? "" : "s", actors,
+                     actors == 1 ? "" : "s");
+}
+
+}  // namespace tauwalk::cli

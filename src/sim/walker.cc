@@ -1,0 +1,530 @@
+#include "sim/walker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "sim/root_motion.h"
+#include "tauwalk/affordance/affordance.h"
+#include "tauwalk/gait/swing.h"
+#include "tauwalk/steering/steering.h"
+
+namespace tauwalk::sim {
+namespace {
+
+// The run ends for an actor whose root stops within this of its goal. [m]
+constexpr double kGoalRadiusM = 0.3;
+// Steps in a row with no clear heading before the actor is declared blocked.
+constexpr int kBlockedStepLimit = 12;
+// How far ahead the steering checks its path. [m]
+constexpr double kSteeringLookAheadM = 8.0;
+// A final step shorter than this fraction of the normal one is folded into the closing step.
+constexpr double kShortestFinalStep = 0.25;
+// Obstacles walked around are forgotten once this far behind. [m]
+constexpr double kForgetBehindM = 2.0;
+// Lateral margin added to the feet's reach when deciding whether a low obstacle is in their way. [m]
+constexpr double kFeetLateralMarginM = 0.03;
+
+double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
+int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
+
+double PathLength(const scene::ActorDesc& desc) {
+  double length = 0.0;
+  Vec2 at = desc.start;
+  for (const Vec2& w : desc.waypoints) {
+    length += (w - at).norm();
+    at = w;
+  }
+  return length + (desc.goal - at).norm();
+}
+
+}  // namespace
+
+Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
+               const world::World& world, const SimConfig& config)
+    : world_(world), config_(config), desc_(desc), body_(body), waypoints_(desc.waypoints) {
+  record_.id = id;
+  record_.name = desc.id;
+  record_.body = body;
+  record_.goal = desc.goal;
+  record_.start_time_s = desc.start_time;
+  verdicts_.assign(world.obstacles().size(), Verdict::kNone);
+  swings_over_.assign(world.obstacles().size(), 0);
+  max_time_s_ = config.max_time_s > 0.0
+                    ? config.max_time_s
+                    : desc.start_time + 30.0 + 3.0 * PathLength(desc) / body.speed;
+}
+
+Vec2 Walker::Target() const { return TargetIsGoal() ? desc_.goal : waypoints_[next_waypoint_]; }
+
+double Walker::FeetCorridorHalfWidth() const {
+  return 0.5 * body_.step_width + 0.5 * body_.foot_width + kFeetLateralMarginM;
+}
+
+RootKey Walker::RootAtTime(double t) const {
+  if (phase_ == Phase::kStanding || t <= segment_start_.t) {
+    RootKey k = segment_start_;
+    k.t = t;
+    return k;
+  }
+  return AdvanceRoot(segment_start_, segment_end_yaw_, segment_duration_,
+                     std::min(t - segment_start_.t, segment_duration_));
+}
+
+perception::Eye Walker::EyeAt(double t, const Vec2& heading) const {
+  perception::Eye eye;
+  eye.position = RootAtTime(t).position;
+  eye.height = body_.eye_height;
+  eye.heading = heading;
+  return eye;
+}
+
+void Walker::Tick(double t, double dt) {
+  if (phase_ == Phase::kDone) return;
+  if (phase_ == Phase::kStanding) {
+    if (t + dt < desc_.start_time) return;
+    Start(std::max(t, desc_.start_time));
+  }
+  Perceive(t, dt);
+  while (phase_ != Phase::kDone && next_footfall_s_ <= t + dt) OnFootfall(next_footfall_s_);
+}
+
+void Walker::Perceive(double t, double dt) {
+  const Vec2 heading = YawToDirection(RootAtTime(t).yaw);
+  const perception::Eye now = EyeAt(t, heading);
+  const perception::Eye before = EyeAt(t - dt, heading);
+  // Perceived through the corridor the feet walk: that gives the depth a crossing step must clear.
+  perception::PerceiveAll(world_, before, now, dt, FeetCorridorHalfWidth(), config_.perception,
+                          percepts_, scratch_ids_);
+  const double body = (body_.half_width() + config_.steering.side_clearance_m) / body_.eye_height;
+  for (const perception::Percept& p : percepts_) {
+    const std::size_t i = p.obstacle.index();
+    if (verdicts_[i] != Verdict::kNone || !p.tau_s) continue;
+    if (*p.tau_s >= config_.affordance.decision_tau_s) continue;
+    // Above the knee an obstacle is in the way when it meets the body's corridor (its side plus the
+    // clearance kept); below the knee only when it meets the feet's. All read off body-scaled image
+    // quantities: H/e and lateral offsets over e.
+    const bool above_knee = p.height_over_eye * body_.eye_height >= body_.knee_height;
+    const bool in_the_way =
+        above_knee ? (p.lateral_max_over_eye >= -body && p.lateral_min_over_eye <= body)
+                   : p.in_path;
+    if (!in_the_way) continue;
+    const affordance::Verdict v =
+        affordance::Decide(p, body_, config_.affordance, config_.gait);
+    Decision d;
+    d.obstacle = p.obstacle;
+    d.t_s = t;
+    d.tau_s = *p.tau_s;
+    d.height_over_eye = p.height_over_eye;
+    d.height_over_leg = v.height_over_leg;
+    d.depth_over_step = v.depth_in_steps;
+    d.action = v.affordance == affordance::Affordance::kStepOver ? Action::kStepOver
+                                                                  : Action::kWalkAround;
+    d.reason = v.reason;
+    record_.decisions.push_back(d);
+    if (d.action == Action::kStepOver) {
+      verdicts_[i] = Verdict::kStepOver;
+      hurdles_.push_back(p.obstacle);
+    } else {
+      verdicts_[i] = Verdict::kWalkAround;
+      avoid_.push_back(p.obstacle);
+    }
+  }
+}
+
+void Walker::Start(double t) {
+  const Vec2 first_target = Target();
+  Vec2 facing = desc_.facing.value_or(first_target - desc_.start);
+  if (facing.norm() < 1e-9) facing = Vec2(1.0, 0.0);
+  const double yaw = DirectionToYaw(facing);
+  const Vec2 left = LeftOf(YawToDirection(yaw));
+  planted_[0] = desc_.start + 0.5 * body_.step_width * left;
+  planted_[1] = desc_.start - 0.5 * body_.step_width * left;
+  record_.stance_left = planted_[0];
+  record_.stance_right = planted_[1];
+  record_.stance_yaw = yaw;
+  segment_start_ = RootKey{t, desc_.start, yaw, 0.0};
+  segment_end_yaw_ = yaw;
+  segment_duration_ = 0.0;
+  // The right foot steps first: the left is taken as the last to have landed.
+  last_landed_ = Foot::kLeft;
+  phase_ = Phase::kWalking;
+  PlanNextStep(t);
+}
+
+void Walker::OnFootfall(double t) {
+  const Foot landed = Other(last_landed_);
+  planted_[FootIndex(landed)] = record_.footsteps.back().to;
+  last_landed_ = landed;
+  ++footfalls_;
+  previous_steps_[1] = previous_steps_[0];
+  previous_steps_[0] = pending_step_length_;
+  if (phase_ == Phase::kClosingStep) {
+    const RootKey end = RootAtTime(t);
+    segment_start_ = RootKey{t, end.position, end.yaw, 0.0};
+    segment_duration_ = 0.0;
+    record_.root.push_back(segment_start_);
+    End(t, (end.position - desc_.goal).norm() <= kGoalRadiusM ? EndReason::kReachedGoal
+                                                              : EndReason::kBlocked);
+    return;
+  }
+  PlanNextStep(t);
+}
+
+void Walker::End(double t, EndReason reason) {
+  phase_ = Phase::kDone;
+  record_.end_reason = reason;
+  record_.reached_goal = reason == EndReason::kReachedGoal;
+  record_.time_s = t;
+}
+
+void Walker::PlanNextStep(double t) {
+  RootKey root = RootAtTime(t);
+  if (t >= max_time_s_) {
+    root.speed = 0.0;
+    record_.root.push_back(root);
+    End(t, EndReason::kTimeLimit);
+    return;
+  }
+  while (!TargetIsGoal() &&
+         (waypoints_[next_waypoint_] - root.position).norm() <= config_.steering.waypoint_radius_m) {
+    ++next_waypoint_;
+  }
+
+  // Heading for the coming step.
+  const Vec2 current = YawToDirection(root.yaw);
+  Vec2 heading = current;
+  const Vec2 to_target = Target() - root.position;
+  if (phase_ == Phase::kWalking && to_target.norm() > 1e-6) {
+    bool clear = true;
+    heading = steering::ChooseHeading(world_, avoid_, root.position, current, to_target,
+                                      std::min(to_target.norm(), kSteeringLookAheadM), body_,
+                                      config_.steering, &clear);
+    blocked_steps_ = clear ? 0 : blocked_steps_ + 1;
+    if (blocked_steps_ >= kBlockedStepLimit) {
+      root.speed = 0.0;
+      record_.root.push_back(root);
+      End(t, EndReason::kBlocked);
+      return;
+    }
+  }
+  // Forget obstacles walked around once they are well behind.
+  std::erase_if(avoid_, [&](ObstacleId id) {
+    const world::Obstacle& o = world_.obstacle(id);
+    const Vec2 closest = world::ClosestPoint(o, root.position);
+    return (closest - root.position).dot(heading) < 0.0 &&
+           world::DistanceTo(o, root.position) > kForgetBehindM;
+  });
+  RecordPassedHurdles(root, heading);
+
+  const double yaw = DirectionToYaw(heading);
+  const Foot swing_foot = Other(last_landed_);
+  const Vec2 planted = planted_[FootIndex(last_landed_)];
+  const double foot_along = (planted - root.position).dot(heading);
+  const double reach = 0.5 * body_.step_length;  // Landing foot ahead of the pelvis at heel strike.
+  const double nominal = body_.step_length;
+  const double v = body_.speed;
+
+  double step_length = nominal;
+  double duration = 0.0;
+  double speed = v;
+  double land_along = 0.0;  // Landing foot centre along `heading` from the root now.
+  bool explicit_landing = false;
+
+  if (phase_ == Phase::kFinalStep) {
+    // The other foot closes beside the last one; the pelvis settles between them.
+    phase_ = Phase::kClosingStep;
+    explicit_landing = true;
+    land_along = foot_along;
+    duration = body_.step_time;
+    speed = std::max(0.0, foot_along) / duration;
+    step_length = 0.0;
+  } else {
+    const double goal_along = (desc_.goal - root.position).dot(heading);
+    const double remaining = goal_along - foot_along;
+    const bool goal_is_close = TargetIsGoal() && footfalls_ > 0 && remaining <= nominal &&
+                               to_target.norm() <= reach + nominal;
+    if (goal_is_close && remaining < kShortestFinalStep * nominal) {
+      phase_ = Phase::kClosingStep;
+      explicit_landing = true;
+      land_along = foot_along;
+      duration = body_.step_time;
+      speed = std::max(0.0, foot_along) / duration;
+      step_length = 0.0;
+    } else if (goal_is_close) {
+      phase_ = Phase::kFinalStep;
+      explicit_landing = true;
+      step_length = remaining;
+      land_along = goal_along;
+      duration = step_length / v;
+      speed = std::max(0.0, goal_along - reach) / duration;
+    } else if (footfalls_ == 0) {
+      // Gait initiation: the pelvis reaches half speed on average over the first step, so the first
+      // foot lands one normal step ahead of the stance.
+      step_length = nominal;
+      duration = body_.step_time;
+      speed = 0.5 * nominal / duration;
+    } else {
+      step_length = ChooseStepLength(t, root, heading, foot_along);
+      duration = step_length / v;
+    }
+  }
+
+  root.speed = speed;
+  segment_start_ = root;
+  segment_end_yaw_ = yaw;
+  segment_duration_ = duration;
+  record_.root.push_back(root);
+  const RootKey end = AdvanceRoot(root, yaw, duration, duration);
+
+  Footstep step;
+  step.foot = swing_foot;
+  step.from = planted_[FootIndex(swing_foot)];
+  // The swinging foot last landed two footsteps ago (footsteps alternate), or stands in the stance.
+  const std::size_t count = record_.footsteps.size();
+  step.from_yaw = count >= 2 ? record_.footsteps[count - 2].to_yaw : record_.stance_yaw;
+  const Vec2 end_heading = YawToDirection(yaw);
+  const Vec2 lateral = LateralOffset(swing_foot, footfalls_ + 1) * LeftOf(end_heading);
+  if (explicit_landing) {
+    step.to = root.position + land_along * heading + lateral;
+  } else {
+    step.to = end.position + reach * end_heading + lateral;
+  }
+  step.to_yaw = yaw;
+  step.land_s = t + duration;
+  step.lift_s = t + std::min(body_.double_support, 0.45) * duration;
+  step.apex_m = config_.gait.normal_clearance_over_leg * body_.leg_length;
+  ShapeSwing(step);
+  record_.footsteps.push_back(step);
+  pending_step_length_ = (step.to - planted).dot(heading);
+  next_footfall_s_ = step.land_s;
+}
+
+void Walker::CollectHurdles(double t, const RootKey& root, const Vec2& heading, double foot_along) {
+  keep_out_.clear();
+  keep_out_lateral_.clear();
+  const double dt = config_.dt_s;
+  perception::Eye now;
+  now.position = root.position;
+  now.height = body_.eye_height;
+  now.heading = heading;
+  perception::Eye before = now;
+  // The eye one update earlier, on the way the root came: tau from two images of each point.
+  before.position = RootAtTime(t - dt).position;
+  const double approach = std::max((now.position - before.position).dot(heading) / dt, 1e-6);
+  for (const ObstacleId id : hurdles_) {
+    const std::optional<perception::Percept> p =
+        perception::PerceiveObstacle(world_.obstacle(id), before, now, dt,
+                                     FeetCorridorHalfWidth(), config_.perception);
+    if (!p || !p->in_path || !p->tau_s || !p->tau_far_s) continue;
+    // Distances ahead from tau: d = v tau at the speed the actor is walking.
+    gait::Hurdle h;
+    h.obstacle = id;
+    h.near = approach * *p->tau_s - foot_along;
+    h.far = approach * *p->tau_far_s - foot_along;
+    h.middle = 0.5 * (h.near + h.far);
+    // Insertion keeps both lists ordered by distance (there are only a few hurdles at a time).
+    const auto at = std::find_if(keep_out_.begin(), keep_out_.end(),
+                                 [&](const gait::Hurdle& k) { return k.near > h.near; });
+    const auto offset = at - keep_out_.begin();
+    keep_out_.insert(at, h);
+    keep_out_lateral_.insert(keep_out_lateral_.begin() + offset,
+                             world::Interval{p->lateral_min_over_eye * body_.eye_height,
+                                             p->lateral_max_over_eye * body_.eye_height});
+  }
+}
+
+Walker::Lock Walker::MakeLock(ObstacleId obstacle, int lead_landing,
+                              const world::Interval& lateral) const {
+  Lock lock;
+  lock.obstacle = obstacle;
+  lock.lead_landing = lead_landing;
+  // Crossing fractions refer to each foot's own line of travel. An obstacle narrower than the step
+  // width (a can) would pass between the two lines, so for the four footfalls of the crossing the
+  // feet close in on its middle, both lines running over it.
+  const double half = 0.5 * body_.step_width;
+  const double margin = 0.25 * lateral.length();
+  const bool both_lines_over = lateral.lo + margin <= -half && lateral.hi - margin >= half;
+  if (!both_lines_over) {
+    lock.narrow = true;
+    lock.lateral_centre = lateral.mid();
+    lock.lateral_half = std::min(half, 0.5 * lateral.length() - margin);
+  }
+  return lock;
+}
+
+double Walker::LateralOffset(Foot foot, int footfall) const {
+  if (lock_ && lock_->narrow && footfall >= lock_->lead_landing - 2 &&
+      footfall <= lock_->lead_landing + 1) {
+    return lock_->lateral_centre + SideSign(foot) * lock_->lateral_half;
+  }
+  return 0.5 * body_.step_width * SideSign(foot);
+}
+
+double Walker::ChooseStepLength(double t, const RootKey& root, const Vec2& heading,
+                                double foot_along) {
+  const double nominal = body_.step_length;
+  CollectHurdles(t, root, heading, foot_along);
+  gait::PlannerContext context;
+  context.normal_step = nominal;
+  context.previous_steps[0] = previous_steps_[0];
+  context.previous_steps[1] = previous_steps_[1];
+  context.heel = body_.heel_behind_centre;
+  context.toe = body_.toe_ahead_of_centre;
+  context.keep_out = keep_out_;
+
+  const auto find = [&](ObstacleId id) -> const gait::Hurdle* {
+    for (const gait::Hurdle& h : keep_out_) {
+      if (h.obstacle == id) return &h;
+    }
+    return nullptr;
+  };
+
+  // A crossing under way keeps its lead footfall; it is re-solved each step on fresh perception.
+  if (lock_) {
+    const gait::Hurdle* h = find(lock_->obstacle);
+    const int m = lock_->lead_landing - footfalls_;
+    if (h != nullptr && m >= 0) {
+      const gait::CrossingPlan plan = gait::PlanCrossing(context, *h, m, config_.gait);
+      if (plan.feasible) return plan.steps[0];
+    }
+    lock_.reset();
+  }
+
+  // The nearest hurdle whose tau, counted from the coming footfall, is within look_ahead steps --
+  // tau(obstacle) - tau(foot) < 2 t_s, the paper's rule -- or one step more. The extra step lets the
+  // planner choose which footfall leads: a deep obstacle met in an unlucky phase of the gait cannot
+  // be given 0.8 / 0.35 by the last two steps alone (0.6-1.4 of normal). The adjustments themselves
+  // stay within the last two steps: a plan whose lead lands four footfalls ahead keeps this step
+  // normal and is not locked in.
+  for (const gait::Hurdle& h : keep_out_) {
+    // Already under the feet (the trail foot still to pass it): nothing left to time.
+    if (h.near < context.toe + config_.gait.edge_margin_m) continue;
+    if (h.near - nominal >= (config_.gait.look_ahead_steps + 1.0) * nominal) break;
+    const gait::CrossingPlan plan = gait::PlanBestCrossing(context, h, config_.gait);
+    const std::size_t index = static_cast<std::size_t>(&h - keep_out_.data());
+    if (std::getenv("TW_DEBUG")) {
+      std::fprintf(stderr, "plan f=%d prev=%.3f,%.3f near=%.3f far=%.3f mid=%.3f -> feas=%d m=%d fr=%.3f/%.3f steps", footfalls_, previous_steps_[0], previous_steps_[1], h.near, h.far, h.middle, plan.feasible, plan.lead_landing, plan.lead_fraction, plan.trail_fraction);
+      for (int k = 0; k < plan.step_count; ++k) std::fprintf(stderr, " %.3f", plan.steps[k] / nominal);
+      std::fprintf(stderr, "\n");
+      for (int m = 1; m <= 4; ++m) { auto p2 = gait::PlanCrossing(context, h, m, config_.gait); std::fprintf(stderr, "   m=%d feas=%d fr=%.3f/%.3f cost=%.3f\n", m, p2.feasible, p2.lead_fraction, p2.trail_fraction, p2.cost); }
+    }
+    if (plan.feasible) {
+      if (plan.lead_landing <= 3) {
+        lock_ = MakeLock(h.obstacle, footfalls_ + plan.lead_landing, keep_out_lateral_[index]);
+      }
+      return plan.steps[0];
+    }
+    SwitchToWalkAround(h.obstacle, t, "no foot placement clears it");
+    break;
+  }
+
+  // No crossing to prepare: a normal step, unless it would land on something; then the nearest
+  // clear length, shorter first.
+  if (gait::FootfallIsClear(context, nominal, config_.gait.edge_margin_m)) return nominal;
+  const double lo = config_.gait.min_step_ratio * nominal;
+  const double hi = config_.gait.max_step_ratio * nominal;
+  for (double d = 0.005; d <= hi - lo; d += 0.005) {
+    if (nominal - d >= lo && gait::FootfallIsClear(context, nominal - d, config_.gait.edge_margin_m)) {
+      return nominal - d;
+    }
+    if (nominal + d <= hi && gait::FootfallIsClear(context, nominal + d, config_.gait.edge_margin_m)) {
+      return nominal + d;
+    }
+  }
+  return lo;
+}
+
+void Walker::SwitchToWalkAround(ObstacleId id, double t, const char* why) {
+  std::erase(hurdles_, id);
+  verdicts_[id.index()] = Verdict::kWalkAround;
+  avoid_.push_back(id);
+  Decision d;
+  d.obstacle = id;
+  d.t_s = t;
+  const world::Obstacle& o = world_.obstacle(id);
+  d.height_over_eye = o.height / body_.eye_height;
+  d.height_over_leg = o.height / body_.leg_length;
+  d.action = Action::kWalkAround;
+  d.reason = why;
+  record_.decisions.push_back(d);
+}
+
+void Walker::ShapeSwing(Footstep& step) {
+  const Vec2 mid = 0.5 * (step.from + step.to);
+  const double radius = 0.5 * (step.to - step.from).norm() + body_.foot_length;
+  world_.QueryDisc(mid, radius, scratch_ids_);
+  for (const ObstacleId id : scratch_ids_) {
+    const world::Obstacle& o = world_.obstacle(id);
+    const std::optional<world::Interval> over = gait::FootOverInterval(o, step, body_);
+    if (!over) continue;
+    int& swings = swings_over_[id.index()];
+    const double clearance = (swings == 0 ? config_.gait.lead_clearance_over_leg
+                                          : config_.gait.trail_clearance_over_leg) *
+                             body_.leg_length;
+    ++swings;
+    const double apex = o.height + clearance;
+    if (!step.crossing) {
+      step.crossing = true;
+      step.apex_m = apex;
+      step.hold_begin = over->lo;
+      step.hold_end = over->hi;
+    } else {
+      step.apex_m = std::max(step.apex_m, apex);
+      step.hold_begin = std::min(step.hold_begin, over->lo);
+      step.hold_end = std::max(step.hold_end, over->hi);
+    }
+  }
+}
+
+void Walker::RecordPassedHurdles(const RootKey& root, const Vec2& heading) {
+  const double rear_foot = std::min((planted_[0] - root.position).dot(heading),
+                                    (planted_[1] - root.position).dot(heading));
+  std::erase_if(hurdles_, [&](ObstacleId id) {
+    const world::Obstacle& o = world_.obstacle(id);
+    const std::optional<world::Interval> strip =
+        world::StripInterval(o, root.position, heading, FeetCorridorHalfWidth());
+    const double behind = rear_foot - body_.heel_behind_centre;
+    const bool passed =
+        strip ? strip->hi < behind
+              : (world::ClosestPoint(o, root.position) - root.position).dot(heading) < behind;
+    if (!passed) return false;
+    // The swings that went over it, in landing order: the first leads, the second trails.
+    Crossing c;
+    c.obstacle = id;
+    for (int i = 0; i < static_cast<int>(record_.footsteps.size()); ++i) {
+      const Footstep& s = record_.footsteps[static_cast<std::size_t>(i)];
+      if (!gait::CrossingFraction(o, s.from, s.to)) continue;
+      if (c.lead_step < 0) {
+        c.lead_step = i;
+      } else if (c.trail_step < 0) {
+        c.trail_step = i;
+      }
+    }
+    if (c.lead_step >= 0) {
+      const Footstep& lead = record_.footsteps[static_cast<std::size_t>(c.lead_step)];
+      c.lead = lead.foot;
+      c.lead_fraction = *gait::CrossingFraction(o, lead.from, lead.to);
+      c.lead_clearance_m = gait::SwingClearance(o, lead, body_).value_or(0.0);
+      if (c.trail_step >= 0) {
+        const Footstep& trail = record_.footsteps[static_cast<std::size_t>(c.trail_step)];
+        c.trail_fraction = *gait::CrossingFraction(o, trail.from, trail.to);
+        c.trail_clearance_m = gait::SwingClearance(o, trail, body_).value_or(0.0);
+      }
+      record_.crossings.push_back(c);
+    }
+    if (lock_ && lock_->obstacle == id) lock_.reset();
+    return true;
+  });
+}
+
+ActorRecord Walker::TakeRecord(double end_time) {
+  if (phase_ != Phase::kDone) {
+    record_.root.push_back(RootAtTime(end_time));
+    End(end_time, EndReason::kTimeLimit);
+  }
+  return std::move(record_);
+}
+
+}  // namespace tauwalk::sim

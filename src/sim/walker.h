@@ -1,0 +1,96 @@
+// One actor's locomotion controller: perception, decisions, steering and footstep planning, driven by
+// the simulation's fixed step. Private to the sim module.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "tauwalk/body/body.h"
+#include "tauwalk/gait/footstep_planner.h"
+#include "tauwalk/perception/perception.h"
+#include "tauwalk/scene/scene_desc.h"
+#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/sim/sim_config.h"
+#include "tauwalk/world/world.h"
+
+namespace tauwalk::sim {
+
+class Walker {
+ public:
+  Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
+         const world::World& world, const SimConfig& config);
+
+  // Advances from t to t + dt: perceives at t, decides, then handles every footfall in (t, t + dt].
+  void Tick(double t, double dt);
+
+  bool done() const { return phase_ == Phase::kDone; }
+  // The record; call once, after done() or when the run ends.
+  ActorRecord TakeRecord(double end_time);
+
+ private:
+  enum class Phase { kStanding, kWalking, kFinalStep, kClosingStep, kDone };
+  enum class Verdict : std::uint8_t { kNone, kStepOver, kWalkAround };
+  struct Lock {
+    ObstacleId obstacle;
+    int lead_landing = 0;        // Absolute footfall index.
+    bool narrow = false;         // The feet close in over a narrow obstacle.
+    double lateral_centre = 0.0;  // Its middle, left of the walking line. [m]
+    double lateral_half = 0.0;    // Half the step width used over it. [m]
+  };
+
+  RootKey RootAtTime(double t) const;
+  perception::Eye EyeAt(double t, const Vec2& heading) const;
+  void Perceive(double t, double dt);
+  void Start(double t);
+  void OnFootfall(double t);
+  void PlanNextStep(double t);
+  double ChooseStepLength(double t, const RootKey& root, const Vec2& heading, double foot_along);
+  void CollectHurdles(double t, const RootKey& root, const Vec2& heading, double foot_along);
+  Lock MakeLock(ObstacleId obstacle, int lead_landing, const world::Interval& lateral) const;
+  // Offset of a footfall left of the walking line. [m]
+  double LateralOffset(Foot foot, int footfall) const;
+  void SwitchToWalkAround(ObstacleId id, double t, const char* why);
+  void ShapeSwing(Footstep& step);
+  void RecordPassedHurdles(const RootKey& root, const Vec2& heading);
+  void End(double t, EndReason reason);
+  double FeetCorridorHalfWidth() const;
+  Vec2 Target() const;
+  bool TargetIsGoal() const { return next_waypoint_ >= waypoints_.size(); }
+
+  const world::World& world_;
+  const SimConfig& config_;
+  const scene::ActorDesc& desc_;
+  body::Body body_;
+  ActorRecord record_;
+  std::vector<Vec2> waypoints_;
+  std::size_t next_waypoint_ = 0;
+
+  Phase phase_ = Phase::kStanding;
+  double max_time_s_ = 0.0;
+  // The root segment in progress: from `segment_start_` to heading `segment_end_yaw_`.
+  RootKey segment_start_;
+  double segment_end_yaw_ = 0.0;
+  double segment_duration_ = 0.0;
+  double next_footfall_s_ = 0.0;
+  double pending_step_length_ = 0.0;
+
+  Vec2 planted_[2];             // Left, right foot centres.
+  Foot last_landed_ = Foot::kLeft;
+  int footfalls_ = 0;           // Footfalls landed since the stance.
+  double previous_steps_[2] = {0.0, 0.0};
+  int blocked_steps_ = 0;
+
+  std::vector<Verdict> verdicts_;        // Per obstacle.
+  std::vector<ObstacleId> hurdles_;      // To step over, not yet passed.
+  std::vector<ObstacleId> avoid_;        // To walk around.
+  std::optional<Lock> lock_;
+  std::vector<int> swings_over_;         // Per obstacle: swings that passed over it so far.
+
+  // Caller-owned buffers reused every update.
+  std::vector<perception::Percept> percepts_;
+  std::vector<ObstacleId> scratch_ids_;
+  std::vector<gait::Hurdle> keep_out_;
+  std::vector<world::Interval> keep_out_lateral_;  // Lateral extents of keep_out_, left positive.
+};
+
+}  // namespace tauwalk::sim

@@ -1,0 +1,1 @@
+tauwalk_test(affordance_test SOURCES affordance_test.cc DEPENDS tauwalk::affordance)

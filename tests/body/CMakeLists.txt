@@ -1,0 +1,1 @@
+tauwalk_test(body_test SOURCES body_test.cc DEPENDS tauwalk::body)

@@ -1,0 +1,153 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/cli_runner.h"
+
+namespace tauwalk::cli::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::set<std::string> kOutputFiles = {"metrics.json", "scene.json", "trace.json"};
+
+using RunCommandTest = CliTest;
+
+TEST_F(RunCommandTest, WritesTraceMetricsAndScene) {
+  const CliResult result = Tauwalk({"run", "-o", "out"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "");
+  EXPECT_EQ(Entries(work()), (std::set<std::string>{"out"}));
+  EXPECT_EQ(Entries(work() / "out"), kOutputFiles);
+  EXPECT_EQ(Json::parse(ReadFile(work() / "out" / "trace.json"))["format"], "tauwalk.trace/1");
+  EXPECT_EQ(Json::parse(ReadFile(work() / "out" / "metrics.json"))["format"], "tauwalk.metrics/1");
+  EXPECT_EQ(Json::parse(ReadFile(work() / "out" / "scene.json"))["format"], "tauwalk.scene/1");
+  // The summary names the scene and tells where every file went, by full path.
+  EXPECT_NE(result.out.find("street"), std::string::npos) << result.out;
+  for (const std::string& name : kOutputFiles) {
+    const std::string full = (fs::canonical(work()) / "out" / name).string();
+    EXPECT_NE(result.out.find(full), std::string::npos) << full << "\n" << result.out;
+  }
+}
+
+TEST_F(RunCommandTest, DefaultOutputFolderIsOut) {
+  const CliResult result = Tauwalk({"run", "--quiet"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(Entries(work() / "out"), kOutputFiles);
+}
+
+TEST_F(RunCommandTest, WrittenSceneValidates) {
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out"}).exit_code, 0);
+  const CliResult result = Tauwalk({"validate", "out/scene.json"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+}
+
+TEST_F(RunCommandTest, TwoRunsGiveIdenticalFiles) {
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "first"}).exit_code, 0);
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "second"}).exit_code, 0);
+  for (const std::string name : {"trace.json", "metrics.json", "scene.json"}) {
+    const std::string first = ReadFile(work() / "first" / name);
+    EXPECT_FALSE(first.empty()) << name;
+    EXPECT_EQ(first, ReadFile(work() / "second" / name)) << name;
+  }
+}
+
+TEST_F(RunCommandTest, SceneFileRunsLikeTheBuiltInItWasPrintedFrom) {
+  const CliResult scene = Tauwalk({"scene", "street"});
+  ASSERT_EQ(scene.exit_code, 0) << scene.err;
+  WriteFile(work() / "street.json", scene.out);
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "builtin"}).exit_code, 0);
+  const CliResult from_file = Tauwalk({"run", "street.json", "-q", "-o", "file"});
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  EXPECT_EQ(ReadFile(work() / "builtin" / "trace.json"), ReadFile(work() / "file" / "trace.json"));
+  EXPECT_EQ(ReadFile(work() / "builtin" / "metrics.json"),
+            ReadFile(work() / "file" / "metrics.json"));
+}
+
+TEST_F(RunCommandTest, ReplacesEarlierOutputFully) {
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out"}).exit_code, 0);
+  WriteFile(work() / "out" / "stale.txt", "from before");
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out"}).exit_code, 0);
+  EXPECT_EQ(Entries(work() / "out"), kOutputFiles);
+  EXPECT_EQ(Entries(work()), (std::set<std::string>{"out"}));
+}
+
+TEST_F(RunCommandTest, QuietPrintsNothing) {
+  const CliResult result = Tauwalk({"run", "--quiet", "-o", "out"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, "");
+  EXPECT_EQ(result.err, "");
+}
+
+TEST_F(RunCommandTest, BuiltInStreetReachesGoalWithoutContacts) {
+  const CliResult result = Tauwalk({"run", "-q", "-o", "out"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const Json metrics = Json::parse(ReadFile(work() / "out" / "metrics.json"));
+  EXPECT_EQ(metrics["contacts"], 0) << metrics.dump(1);
+  EXPECT_EQ(metrics["actors_reached_goal"], metrics["actors"].size());
+  EXPECT_GT(metrics["step_overs"].get<int>(), 0);
+  EXPECT_GT(metrics["walk_arounds"].get<int>(), 0);
+}
+
+TEST_F(RunCommandTest, OptionsReachTheSimulation) {
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out", "--dt", "0.01"}).exit_code, 0);
+  EXPECT_EQ(Json::parse(ReadFile(work() / "out" / "trace.json"))["dt_s"].get<double>(), 0.01);
+}
+
+TEST_F(RunCommandTest, MissingSceneFileIsBadInput) {
+  const CliResult result = Tauwalk({"run", "nowhere.json", "-o", "out"});
+  EXPECT_EQ(result.exit_code, 2);
+  const auto errors = LinesStartingWith(result.err, "error:");
+  ASSERT_EQ(errors.size(), 1u) << result.err;
+  EXPECT_NE(errors[0].find("nowhere.json"), std::string::npos);
+  EXPECT_TRUE(Entries(work()).empty());
+}
+
+TEST_F(RunCommandTest, OutOfRangeOptionIsUsageErrorAndWritesNothing) {
+  for (const std::string dt : {"5", "0", "-0.01", "nan", "inf", "fast"}) {
+    const CliResult result = Tauwalk({"run", "-o", "out", "--dt", dt});
+    EXPECT_EQ(result.exit_code, 2) << dt;
+    EXPECT_NE(result.err, "") << dt;
+  }
+  EXPECT_EQ(Tauwalk({"run", "-o", "out", "--fov-deg", "400"}).exit_code, 2);
+  EXPECT_EQ(Tauwalk({"run", "-o", "out", "--view-range", "-1"}).exit_code, 2);
+  EXPECT_EQ(Tauwalk({"run", "-o", "out", "--max-time", "-1"}).exit_code, 2);
+  EXPECT_TRUE(Entries(work()).empty());
+}
+
+TEST_F(RunCommandTest, UnwritableOutputIsRuntimeFailure) {
+  WriteFile(work() / "file", "not a folder");
+  const CliResult result = Tauwalk({"run", "-o", "file/out"});
+  EXPECT_EQ(result.exit_code, 1);
+  const auto errors = LinesStartingWith(result.err, "error:");
+  ASSERT_EQ(errors.size(), 1u) << result.err;
+  EXPECT_NE(errors[0].find("file/out"), std::string::npos) << errors[0];
+  EXPECT_EQ(result.out, "");
+  EXPECT_EQ(Entries(work()), (std::set<std::string>{"file"}));
+  EXPECT_EQ(ReadFile(work() / "file"), "not a folder");
+}
+
+// The reference checker (shared/tools/tracecheck.py) reads what the run wrote, and sees the same
+// footsteps. Skipped where the checkers or Python are not present.
+TEST_F(RunCommandTest, TracecheckReadsTheOutput) {
+  const std::string tool = std::string(TAUWALK_SHARED_DIR) + "/tools/tracecheck.py";
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (!fs::exists(tool)) GTEST_SKIP() << "no reference checker at " << tool;
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out"}).exit_code, 0);
+  const CliResult check = Run(python, {tool, "out/trace.json", "out/scene.json"});
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  const Json report = Json::parse(check.out);
+  const Json trace = Json::parse(ReadFile(work() / "out" / "trace.json"));
+  ASSERT_EQ(report.size(), trace["actors"].size());
+  for (std::size_t i = 0; i < report.size(); ++i) {
+    EXPECT_EQ(report[i]["id"], trace["actors"][i]["id"]);
+    EXPECT_EQ(report[i]["footsteps"], trace["actors"][i]["footsteps"].size());
+    EXPECT_EQ(report[i]["crossings"].size(), trace["actors"][i]["crossings"].size());
+  }
+}
+
+}  // namespace
+}  // namespace tauwalk::cli::testing

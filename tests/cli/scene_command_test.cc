@@ -1,0 +1,34 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/cli_runner.h"
+
+namespace tauwalk::cli::testing {
+namespace {
+
+using SceneCommandTest = CliTest;
+
+TEST_F(SceneCommandTest, StreetParsesBackWithValidate) {
+  const CliResult scene = Tauwalk({"scene", "street"});
+  ASSERT_EQ(scene.exit_code, 0) << scene.err;
+  EXPECT_EQ(scene.err, "");
+  const nlohmann::json json = nlohmann::json::parse(scene.out);
+  EXPECT_EQ(json["format"], "tauwalk.scene/1");
+  EXPECT_FALSE(json["obstacles"].empty());
+  WriteFile(work() / "street.json", scene.out);
+  const CliResult validate = Tauwalk({"validate", "street.json"});
+  EXPECT_EQ(validate.exit_code, 0) << validate.err;
+  EXPECT_EQ(validate.out.rfind("street.json: ok (", 0), 0u) << validate.out;
+}
+
+TEST_F(SceneCommandTest, UnknownNameIsUsageError) {
+  const CliResult result = Tauwalk({"scene", "moon"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.out, "");
+  EXPECT_NE(result.err, "");
+}
+
+}  // namespace
+}  // namespace tauwalk::cli::testing

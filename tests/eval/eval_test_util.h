@@ -1,0 +1,92 @@
+// Hand-made worlds and locomotion records for the eval tests: every figure a test checks can be
+// worked out on paper from what is built here.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tauwalk/body/body.h"
+#include "tauwalk/core/vec.h"
+#include "tauwalk/scene/scene_desc.h"
+#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/world/world.h"
+
+namespace tauwalk::eval::testing {
+
+// A 1.75 m adult at 1.35 m/s (body.h ratios): knee 0.49875 m, shoulder half width 0.226625 m, foot
+// 0.266 m long (heel 0.12635 m behind its centre, toe 0.13965 m ahead) and 0.09625 m wide, normal
+// step 0.72625 m.
+inline body::Body AdultBody() { return body::MakeBody(1.75, 1.35).value(); }
+
+inline scene::ObstacleDesc Box(std::string id, Vec2 center, Vec2 size, double height,
+                               double yaw_deg = 0.0) {
+  scene::ObstacleDesc o;
+  o.id = std::move(id);
+  o.shape = scene::Shape::kBox;
+  o.center = center;
+  o.size = size;
+  o.height = height;
+  o.yaw_deg = yaw_deg;
+  return o;
+}
+
+inline scene::ObstacleDesc Cylinder(std::string id, Vec2 center, double radius, double height) {
+  scene::ObstacleDesc o;
+  o.id = std::move(id);
+  o.shape = scene::Shape::kCylinder;
+  o.center = center;
+  o.radius = radius;
+  o.height = height;
+  return o;
+}
+
+inline world::World MakeWorld(std::vector<scene::ObstacleDesc> obstacles) {
+  scene::SceneDesc scene;
+  scene.name = "eval_test";
+  scene.obstacles = std::move(obstacles);
+  return world::World(scene);
+}
+
+// A swing heading along +X (yaw 0) unless told otherwise; a normal swing peaks at mid-swing.
+inline sim::Footstep Swing(sim::Foot foot, double lift_s, double land_s, Vec2 from, Vec2 to,
+                           double apex_m = 0.02) {
+  sim::Footstep s;
+  s.foot = foot;
+  s.lift_s = lift_s;
+  s.land_s = land_s;
+  s.from = from;
+  s.to = to;
+  s.apex_m = apex_m;
+  return s;
+}
+
+inline sim::Footstep Raised(sim::Footstep s, double hold_begin, double hold_end) {
+  s.hold_begin = hold_begin;
+  s.hold_end = hold_end;
+  s.crossing = true;
+  return s;
+}
+
+inline sim::RootKey Key(double t, Vec2 position, double speed, double yaw = 0.0) {
+  return sim::RootKey{t, position, yaw, speed};
+}
+
+inline sim::ActorRecord MakeActor(std::string name, Vec2 stance_left, Vec2 stance_right) {
+  sim::ActorRecord a;
+  a.name = std::move(name);
+  a.body = AdultBody();
+  a.stance_left = stance_left;
+  a.stance_right = stance_right;
+  return a;
+}
+
+inline sim::RunRecord MakeRun(std::vector<sim::ActorRecord> actors) {
+  sim::RunRecord run;
+  run.scene_name = "eval_test";
+  run.dt_s = 1.0 / 60.0;
+  run.actors = std::move(actors);
+  return run;
+}
+
+}  // namespace tauwalk::eval::testing

@@ -1,0 +1,9 @@
+# Links without the simulation: only the output folder writer.
+tauwalk_test(io_output_dir_test
+  SOURCES output_dir_test.cc
+  DEPENDS tauwalk::io)
+
+# trace.json and metrics.json from a run and metrics built by hand (needs world, sim and eval).
+tauwalk_test(io_json_test
+  SOURCES io_test_data.cc trace_json_test.cc metrics_json_test.cc
+  DEPENDS tauwalk::io tauwalk::world tauwalk::sim tauwalk::eval nlohmann_json::nlohmann_json)

@@ -1,0 +1,131 @@
+#include "tauwalk/io/metrics_json.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "io/io_test_data.h"
+
+namespace tauwalk::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::vector<std::string> Keys(const Json& object) {
+  std::vector<std::string> keys;
+  for (const auto& item : object.items()) keys.push_back(item.key());
+  return keys;
+}
+
+class MetricsJsonTest : public ::testing::Test {
+ protected:
+  MetricsJsonTest()
+      : world_(testing::MakeTestScene()), metrics_(testing::MakeTestMetrics(world_)) {}
+
+  std::string Text() const { return MetricsToJson(metrics_); }
+  Json Parsed() const { return Json::parse(Text()); }
+  // MakeTestMetrics lists "stander" first, "walker" second.
+  Json Walker() const { return Parsed()["actors"][1]; }
+
+  world::World world_;
+  eval::RunMetrics metrics_;
+};
+
+TEST_F(MetricsJsonTest, WritesTotalsAndSummaries) {
+  const Json metrics = Parsed();
+  EXPECT_EQ(Keys(metrics),
+            (std::vector<std::string>{"format", "actors_reached_goal", "step_overs", "walk_arounds",
+                                      "contacts", "crossing_fractions", "clearances_m", "actors"}));
+  EXPECT_EQ(metrics["format"], "tauwalk.metrics/1");
+  EXPECT_EQ(metrics["actors_reached_goal"], 1);
+  EXPECT_EQ(metrics["step_overs"], 1);
+  EXPECT_EQ(metrics["walk_arounds"], 1);
+  EXPECT_EQ(metrics["contacts"], 1);
+  const Json lead = metrics["crossing_fractions"]["lead"];
+  EXPECT_EQ(Keys(lead), (std::vector<std::string>{"count", "mean", "min", "max"}));
+  EXPECT_EQ(lead["count"], 2);
+  EXPECT_EQ(lead["mean"].get<double>(), 0.795617);
+  EXPECT_EQ(lead["min"].get<double>(), 0.79);
+  EXPECT_EQ(lead["max"].get<double>(), 0.801235);
+  EXPECT_EQ(metrics["clearances_m"]["trail"]["mean"].get<double>(), 0.1191);
+}
+
+TEST_F(MetricsJsonTest, WritesPerActorFiguresInOrder) {
+  const Json walker = Walker();
+  EXPECT_EQ(Keys(walker),
+            (std::vector<std::string>{
+                "id", "reached_goal", "time_s", "goal_distance_m", "gait", "step_overs",
+                "walk_arounds", "crossings", "crossing_fractions", "clearances_m",
+                "normal_swing_min_clearance_m", "walk_around_min_side_clearance_m", "contacts"}));
+  EXPECT_EQ(walker["id"], "walker");
+  EXPECT_EQ(walker["time_s"].get<double>(), 19.4);
+  EXPECT_EQ(walker["goal_distance_m"].get<double>(), 0.012346);
+  EXPECT_EQ(walker["normal_swing_min_clearance_m"].get<double>(), 0.019);
+  EXPECT_EQ(walker["walk_around_min_side_clearance_m"].get<double>(), 0.3012);
+  EXPECT_EQ(walker["crossing_fractions"]["trail"]["count"], 1);
+}
+
+TEST_F(MetricsJsonTest, WritesEveryGaitFigure) {
+  const Json gait = Walker()["gait"];
+  EXPECT_EQ(Keys(gait),
+            (std::vector<std::string>{
+                "steps", "distance_m", "walking_time_s", "speed_mps", "cadence_steps_per_min",
+                "step_length_median_m", "step_length_min_m", "step_length_max_m",
+                "step_width_median_m", "stance_fraction", "double_support_fraction"}));
+  EXPECT_EQ(gait["steps"], 4);
+  EXPECT_EQ(gait["speed_mps"].get<double>(), 1.492228);
+  EXPECT_EQ(gait["cadence_steps_per_min"].get<double>(), 124.352332);
+  EXPECT_EQ(gait["step_length_min_m"].get<double>(), 0.72);
+  EXPECT_EQ(gait["step_length_max_m"].get<double>(), 0.72);
+}
+
+TEST_F(MetricsJsonTest, WritesCrossingsByObstacleName) {
+  const Json crossings = Walker()["crossings"];
+  ASSERT_EQ(crossings.size(), 2u);
+  const Json can = crossings[0];
+  EXPECT_EQ(Keys(can),
+            (std::vector<std::string>{"obstacle", "obstacle_height_m", "lead_step", "trail_step",
+                                      "lead_fraction", "trail_fraction", "lead_clearance_m",
+                                      "trail_clearance_m", "adjusted_steps_before"}));
+  EXPECT_EQ(can["obstacle"], "can");
+  EXPECT_EQ(can["obstacle_height_m"].get<double>(), 0.12);
+  EXPECT_EQ(can["lead_fraction"].get<double>(), 0.801235);
+  EXPECT_EQ(can["adjusted_steps_before"], Json::parse("[0, 1]"));
+}
+
+TEST_F(MetricsJsonTest, CrossingWithoutTrailSwingHasNullTrail) {
+  const Json rail = Walker()["crossings"][1];
+  EXPECT_EQ(rail["lead_step"], 3);
+  EXPECT_TRUE(rail["trail_step"].is_null());
+  EXPECT_TRUE(rail["trail_fraction"].is_null());
+  EXPECT_TRUE(rail["trail_clearance_m"].is_null());
+  EXPECT_EQ(rail["adjusted_steps_before"], Json::array());
+}
+
+TEST_F(MetricsJsonTest, WritesContacts) {
+  const Json stander = Parsed()["actors"][0];
+  ASSERT_EQ(stander["contacts"].size(), 1u);
+  const Json contact = stander["contacts"][0];
+  EXPECT_EQ(Keys(contact), (std::vector<std::string>{"obstacle", "kind", "t_s", "depth_m"}));
+  EXPECT_EQ(contact["obstacle"], "post");
+  EXPECT_EQ(contact["kind"], eval::ContactKindName(eval::ContactKind::kBody));
+  EXPECT_EQ(contact["depth_m"].get<double>(), 0.033333);
+}
+
+TEST_F(MetricsJsonTest, IdenticalInputGivesIdenticalBytes) {
+  const std::string first = Text();
+  EXPECT_EQ(first, MetricsToJson(testing::MakeTestMetrics(world_)));
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(first.back(), '\n');
+}
+
+TEST_F(MetricsJsonTest, EmptyRunIsValid) {
+  const Json metrics = Json::parse(MetricsToJson(eval::RunMetrics{}));
+  EXPECT_EQ(metrics["actors"], Json::array());
+  EXPECT_EQ(metrics["crossing_fractions"]["lead"]["count"], 0);
+}
+
+}  // namespace
+}  // namespace tauwalk::io

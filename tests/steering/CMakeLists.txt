@@ -1,0 +1,1 @@
+tauwalk_test(steering_test SOURCES steering_test.cc DEPENDS tauwalk::steering)
