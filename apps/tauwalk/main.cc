@@ -67,6 +67,10 @@ int Main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tauwalk ") + TAUWALK_VERSION);
   app.require_subcommand(1);
   app.footer(kFooter);
+  // Usage errors look like every other error: "error: ..." on one line, then a hint.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return fmt::format("error: {}\nRun with --help for more information.\n", e.what());
+  });
 
   RunOptions run_options;
   CLI::App* run = app.add_subcommand(

@@ -93,11 +93,11 @@ class CrossingEvaluator {
       } else if (n == m_) {
         // Lead swing from footfall m-2 to m passes the middle at the lead fraction.
         const double from = Position(m_ - 2);
-        length = from + (hurdle_.middle - from) / fractions.lead - Position(n - 1);
+        length = from + (Middle(m_) - from) / fractions.lead - Position(n - 1);
       } else {
         // Trail swing from footfall m-1 to m+1 passes the middle at the trail fraction.
         const double from = Position(m_ - 1);
-        length = from + (hurdle_.middle - from) / fractions.trail - Position(n - 1);
+        length = from + (Middle(m_ + 1) - from) / fractions.trail - Position(n - 1);
       }
       positions_[static_cast<std::size_t>(n)] = Position(n - 1) + length;
       lengths_[static_cast<std::size_t>(n - 1)] = length;
@@ -106,6 +106,9 @@ class CrossingEvaluator {
   }
 
   const std::array<double, kMaxPlannedSteps>& lengths() const { return lengths_; }
+
+  // The middle of the hurdle along the line of the foot that lands at footfall n.
+  double Middle(int n) const { return hurdle_.middle[n & 1]; }
 
  private:
   double CostOfLayout() const {
@@ -223,7 +226,7 @@ CrossingPlan PlanCrossing(const PlannerContext& context, const Hurdle& hurdle, i
       plan.lead_fraction = fractions.lead;
     } else {
       const double from = evaluator.Position(-2);
-      plan.lead_fraction = (hurdle.middle - from) / (evaluator.Position(0) - from);
+      plan.lead_fraction = (evaluator.Middle(0) - from) / (evaluator.Position(0) - from);
     }
     return plan;
   }

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "sim/root_motion.h"
 #include "tauwalk/affordance/affordance.h"
@@ -317,21 +315,51 @@ void Walker::CollectHurdles(double t, const RootKey& root, const Vec2& heading, 
     const std::optional<perception::Percept> p =
         perception::PerceiveObstacle(world_.obstacle(id), before, now, dt,
                                      FeetCorridorHalfWidth(), config_.perception);
-    if (!p || !p->in_path || !p->tau_s || !p->tau_far_s) continue;
-    // Distances ahead from tau: d = v tau at the speed the actor is walking.
+    HurdleMemory* memory = nullptr;
+    for (HurdleMemory& m : memories_) {
+      if (m.obstacle == id) memory = &m;
+    }
+    if (p && p->in_path && p->tau_s && p->tau_far_s) {
+      // Seen: distances ahead of the eye from tau, d = v tau at the speed the actor walks.
+      if (memory == nullptr) memory = &memories_.emplace_back();
+      memory->obstacle = id;
+      memory->origin = now.position;
+      memory->heading = heading;
+      memory->near = approach * *p->tau_s;
+      memory->far = approach * *p->tau_far_s;
+      memory->lateral = {p->lateral_min_over_eye * body_.eye_height,
+                         p->lateral_max_over_eye * body_.eye_height};
+      for (const Foot foot : {last_landed_, Other(last_landed_)}) {
+        // The chord along this foot's own line: seen by an eye above that line.
+        perception::Eye line_now = now;
+        perception::Eye line_before = before;
+        const Vec2 offset = LateralOffset(foot, footfalls_ + 1) * LeftOf(heading);
+        line_now.position += offset;
+        line_before.position += offset;
+        const std::optional<perception::Percept> q = perception::PerceiveObstacle(
+            world_.obstacle(id), line_before, line_now, dt, 0.0, config_.perception);
+        const bool on_line = q && q->in_path && q->tau_s && q->tau_far_s;
+        memory->middle[FootIndex(foot)] =
+            on_line ? approach * 0.5 * (*q->tau_s + *q->tau_far_s)
+                    : 0.5 * (memory->near + memory->far);
+      }
+    }
+    // Once under the eye an obstacle is out of sight; the actor goes by where it saw it last and
+    // how far it has walked since, as people do in the last steps before crossing.
+    if (memory == nullptr) continue;
+    const double walked = (now.position - memory->origin).dot(memory->heading);
     gait::Hurdle h;
     h.obstacle = id;
-    h.near = approach * *p->tau_s - foot_along;
-    h.far = approach * *p->tau_far_s - foot_along;
-    h.middle = 0.5 * (h.near + h.far);
+    h.near = memory->near - walked - foot_along;
+    h.far = memory->far - walked - foot_along;
+    h.middle[0] = memory->middle[FootIndex(last_landed_)] - walked - foot_along;
+    h.middle[1] = memory->middle[FootIndex(Other(last_landed_))] - walked - foot_along;
     // Insertion keeps both lists ordered by distance (there are only a few hurdles at a time).
     const auto at = std::find_if(keep_out_.begin(), keep_out_.end(),
                                  [&](const gait::Hurdle& k) { return k.near > h.near; });
     const auto offset = at - keep_out_.begin();
     keep_out_.insert(at, h);
-    keep_out_lateral_.insert(keep_out_lateral_.begin() + offset,
-                             world::Interval{p->lateral_min_over_eye * body_.eye_height,
-                                             p->lateral_max_over_eye * body_.eye_height});
+    keep_out_lateral_.insert(keep_out_lateral_.begin() + offset, memory->lateral);
   }
 }
 
@@ -404,12 +432,6 @@ double Walker::ChooseStepLength(double t, const RootKey& root, const Vec2& headi
     if (h.near - nominal >= (config_.gait.look_ahead_steps + 1.0) * nominal) break;
     const gait::CrossingPlan plan = gait::PlanBestCrossing(context, h, config_.gait);
     const std::size_t index = static_cast<std::size_t>(&h - keep_out_.data());
-    if (std::getenv("TW_DEBUG")) {
-      std::fprintf(stderr, "plan f=%d prev=%.3f,%.3f near=%.3f far=%.3f mid=%.3f -> feas=%d m=%d fr=%.3f/%.3f steps", footfalls_, previous_steps_[0], previous_steps_[1], h.near, h.far, h.middle, plan.feasible, plan.lead_landing, plan.lead_fraction, plan.trail_fraction);
-      for (int k = 0; k < plan.step_count; ++k) std::fprintf(stderr, " %.3f", plan.steps[k] / nominal);
-      std::fprintf(stderr, "\n");
-      for (int m = 1; m <= 4; ++m) { auto p2 = gait::PlanCrossing(context, h, m, config_.gait); std::fprintf(stderr, "   m=%d feas=%d fr=%.3f/%.3f cost=%.3f\n", m, p2.feasible, p2.lead_fraction, p2.trail_fraction, p2.cost); }
-    }
     if (plan.feasible) {
       if (plan.lead_landing <= 3) {
         lock_ = MakeLock(h.obstacle, footfalls_ + plan.lead_landing, keep_out_lateral_[index]);
@@ -515,6 +537,7 @@ void Walker::RecordPassedHurdles(const RootKey& root, const Vec2& heading) {
       record_.crossings.push_back(c);
     }
     if (lock_ && lock_->obstacle == id) lock_.reset();
+    std::erase_if(memories_, [&](const HurdleMemory& m) { return m.obstacle == id; });
     return true;
   });
 }

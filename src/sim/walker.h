@@ -89,6 +89,17 @@ class Walker {
   // Caller-owned buffers reused every update.
   std::vector<perception::Percept> percepts_;
   std::vector<ObstacleId> scratch_ids_;
+  // Where each hurdle was last seen: distances along `heading` from `origin`. [m]
+  struct HurdleMemory {
+    ObstacleId obstacle;
+    Vec2 origin = Vec2::Zero();
+    Vec2 heading{1.0, 0.0};
+    double near = 0.0;
+    double far = 0.0;
+    double middle[2] = {0.0, 0.0};  // Along the left and the right foot's line.
+    world::Interval lateral;
+  };
+  std::vector<HurdleMemory> memories_;
   std::vector<gait::Hurdle> keep_out_;
   std::vector<world::Interval> keep_out_lateral_;  // Lateral extents of keep_out_, left positive.
 };

@@ -23,7 +23,10 @@ PlannerContext Context(const std::vector<Hurdle>& keep_out) {
   return c;
 }
 
-Hurdle HurdleAt(double near, double depth) { return {ObstacleId(0), near, near + depth, near + 0.5 * depth}; }
+Hurdle HurdleAt(double near, double depth) {
+  const double middle = near + 0.5 * depth;
+  return {ObstacleId(0), near, near + depth, {middle, middle}};
+}
 
 // Footfall positions of a plan: 0, then the running sum of its steps.
 std::vector<double> Positions(const PlannerContext& c, const CrossingPlan& plan) {
@@ -38,8 +41,8 @@ void ExpectCrossesAsPlanned(const PlannerContext& c, const Hurdle& h, const Cros
   const std::vector<double> p = Positions(c, plan);
   const auto at = [&](int n) { return p[static_cast<std::size_t>(n + 2)]; };
   const int m = plan.lead_landing;
-  EXPECT_NEAR((h.middle - at(m - 2)) / (at(m) - at(m - 2)), plan.lead_fraction, kFractionTolerance);
-  EXPECT_NEAR((h.middle - at(m - 1)) / (at(m + 1) - at(m - 1)), plan.trail_fraction,
+  EXPECT_NEAR((h.middle[m & 1] - at(m - 2)) / (at(m) - at(m - 2)), plan.lead_fraction, kFractionTolerance);
+  EXPECT_NEAR((h.middle[(m + 1) & 1] - at(m - 1)) / (at(m + 1) - at(m - 1)), plan.trail_fraction,
               kFractionTolerance);
   EXPECT_LE(at(m - 1) + kToe + g.edge_margin_m, h.near + 1e-9);
   EXPECT_GE(at(m) - kHeel - g.edge_margin_m, h.far - 1e-9);

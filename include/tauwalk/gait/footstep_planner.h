@@ -17,13 +17,15 @@
 
 namespace tauwalk::gait {
 
-// Where an obstacle lies across the corridor the feet walk: from `near` to `far` ahead of footfall 0,
-// with `middle` the point the crossing fractions refer to. [m]
+// Where an obstacle lies across the corridor the feet walk: from `near` to `far` ahead of footfall 0.
+// The crossing fractions refer to the middle of the chord that each foot's own line cuts through
+// it, which differs between the feet for an obstacle lying at an angle across the path: middle[0]
+// for the foot that landed footfall 0 (and lands every even footfall), middle[1] for the other. [m]
 struct Hurdle {
   ObstacleId obstacle;
   double near = 0.0;
   double far = 0.0;
-  double middle = 0.0;
+  double middle[2] = {0.0, 0.0};
 };
 
 struct PlannerContext {
