@@ -26,7 +26,6 @@ Status ValidateConfig(const SimConfig& c) {
       {"affordance.max_height_over_leg", c.affordance.max_height_over_leg, 0.0, 0.88, true},
       {"affordance.decision_tau_s", c.affordance.decision_tau_s, 0.0, 20.0, true},
       {"steering.side_clearance_m", c.steering.side_clearance_m, 0.0, 5.0, false},
-      {"steering.onset_tau_s", c.steering.onset_tau_s, 0.0, 20.0, true},
       {"steering.max_turn_per_step_deg", c.steering.max_turn_per_step_deg, 0.0, 90.0, true},
       {"steering.max_deviation_deg", c.steering.max_deviation_deg, 0.0, 180.0, true},
       {"steering.waypoint_radius_m", c.steering.waypoint_radius_m, 0.0, 10.0, true},

@@ -13,16 +13,14 @@ namespace {
 
 // The run ends for an actor whose root stops within this of its goal. [m]
 constexpr double kGoalRadiusM = 0.3;
-// Steps in a row with no clear heading before the actor is declared blocked.
-constexpr int kBlockedStepLimit = 12;
 // How far ahead the steering checks its path. [m]
 constexpr double kSteeringLookAheadM = 8.0;
 // A final step shorter than this fraction of the normal one is folded into the closing step.
 constexpr double kShortestFinalStep = 0.25;
-// Obstacles walked around are forgotten once this far behind. [m]
-constexpr double kForgetBehindM = 2.0;
 // Lateral margin added to the feet's reach when deciding whether a low obstacle is in their way. [m]
 constexpr double kFeetLateralMarginM = 0.03;
+// How far inside an obstacle's lateral extent each foot's line must run to count as passing over it.
+constexpr double kLineOverMarginM = 0.05;
 
 double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
 int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
@@ -194,26 +192,33 @@ void Walker::PlanNextStep(double t) {
   const Vec2 current = YawToDirection(root.yaw);
   Vec2 heading = current;
   const Vec2 to_target = Target() - root.position;
+  // With no clear way on, the walker stops where it is (feet together) rather than walk into what
+  // it is avoiding; the run ends for it as blocked. Planned routes around such things are the
+  // route planner's job, not this reactive layer's.
+  bool blocked = false;
   if (phase_ == Phase::kWalking && to_target.norm() > 1e-6) {
     bool clear = true;
     heading = steering::ChooseHeading(world_, avoid_, root.position, current, to_target,
                                       std::min(to_target.norm(), kSteeringLookAheadM), body_,
-                                      config_.steering, &clear);
-    blocked_steps_ = clear ? 0 : blocked_steps_ + 1;
-    if (blocked_steps_ >= kBlockedStepLimit) {
-      root.speed = 0.0;
-      record_.root.push_back(root);
-      End(t, EndReason::kBlocked);
-      return;
+                                      config_.steering, &clear, &detour_side_);
+    if (!clear && footfalls_ > 0) {
+      blocked = true;
+      heading = current;
     }
   }
-  // Forget obstacles walked around once they are well behind.
-  std::erase_if(avoid_, [&](ObstacleId id) {
-    const world::Obstacle& o = world_.obstacle(id);
-    const Vec2 closest = world::ClosestPoint(o, root.position);
-    return (closest - root.position).dot(heading) < 0.0 &&
-           world::DistanceTo(o, root.position) > kForgetBehindM;
-  });
+  // An obstacle walked around is let go once the straight way to the target no longer meets it;
+  // should it come back into the way it is perceived and decided afresh.
+  if (to_target.norm() > 1e-6) {
+    const Vec2 target_direction = to_target.normalized();
+    std::erase_if(avoid_, [&](ObstacleId id) {
+      const bool in_the_way = !steering::PathIsClear(world_, std::span(&id, 1), root.position,
+                                                     target_direction, to_target.norm(), body_,
+                                                     config_.steering);
+      if (!in_the_way) verdicts_[id.index()] = Verdict::kNone;
+      return !in_the_way;
+    });
+  }
+  if (avoid_.empty()) detour_side_ = 0;
   RecordPassedHurdles(root, heading);
 
   const double yaw = DirectionToYaw(heading);
@@ -230,7 +235,12 @@ void Walker::PlanNextStep(double t) {
   double land_along = 0.0;  // Landing foot centre along `heading` from the root now.
   bool explicit_landing = false;
 
-  if (phase_ == Phase::kFinalStep) {
+  const double goal_along = (desc_.goal - root.position).dot(heading);
+  const double remaining = goal_along - foot_along;
+  const bool goal_is_close = phase_ == Phase::kWalking && TargetIsGoal() && footfalls_ > 0 &&
+                             remaining <= nominal && to_target.norm() <= reach + nominal;
+  if (phase_ == Phase::kFinalStep || blocked ||
+      (goal_is_close && remaining < kShortestFinalStep * nominal)) {
     // The other foot closes beside the last one; the pelvis settles between them.
     phase_ = Phase::kClosingStep;
     explicit_landing = true;
@@ -238,35 +248,22 @@ void Walker::PlanNextStep(double t) {
     duration = body_.step_time;
     speed = std::max(0.0, foot_along) / duration;
     step_length = 0.0;
+  } else if (goal_is_close) {
+    // The last step lands a foot level with the goal.
+    phase_ = Phase::kFinalStep;
+    explicit_landing = true;
+    step_length = remaining;
+    land_along = goal_along;
+    duration = step_length / v;
+    speed = std::max(0.0, goal_along - reach) / duration;
+  } else if (footfalls_ == 0) {
+    // Gait initiation: the pelvis reaches half speed on average over the first step, so the first
+    // foot lands one normal step ahead of the stance.
+    duration = body_.step_time;
+    speed = 0.5 * nominal / duration;
   } else {
-    const double goal_along = (desc_.goal - root.position).dot(heading);
-    const double remaining = goal_along - foot_along;
-    const bool goal_is_close = TargetIsGoal() && footfalls_ > 0 && remaining <= nominal &&
-                               to_target.norm() <= reach + nominal;
-    if (goal_is_close && remaining < kShortestFinalStep * nominal) {
-      phase_ = Phase::kClosingStep;
-      explicit_landing = true;
-      land_along = foot_along;
-      duration = body_.step_time;
-      speed = std::max(0.0, foot_along) / duration;
-      step_length = 0.0;
-    } else if (goal_is_close) {
-      phase_ = Phase::kFinalStep;
-      explicit_landing = true;
-      step_length = remaining;
-      land_along = goal_along;
-      duration = step_length / v;
-      speed = std::max(0.0, goal_along - reach) / duration;
-    } else if (footfalls_ == 0) {
-      // Gait initiation: the pelvis reaches half speed on average over the first step, so the first
-      // foot lands one normal step ahead of the stance.
-      step_length = nominal;
-      duration = body_.step_time;
-      speed = 0.5 * nominal / duration;
-    } else {
-      step_length = ChooseStepLength(t, root, heading, foot_along);
-      duration = step_length / v;
-    }
+    step_length = ChooseStepLength(t, root, heading, foot_along);
+    duration = step_length / v;
   }
 
   root.speed = speed;
@@ -372,7 +369,8 @@ Walker::Lock Walker::MakeLock(ObstacleId obstacle, int lead_landing,
   // width (a can) would pass between the two lines, so for the four footfalls of the crossing the
   // feet close in on its middle, both lines running over it.
   const double half = 0.5 * body_.step_width;
-  const double margin = 0.25 * lateral.length();
+  // Each line should run over it by a quarter of its width, or 5 cm, whichever is less.
+  const double margin = std::min(0.25 * lateral.length(), kLineOverMarginM);
   const bool both_lines_over = lateral.lo + margin <= -half && lateral.hi - margin >= half;
   if (!both_lines_over) {
     lock.narrow = true;

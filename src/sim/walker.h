@@ -78,11 +78,11 @@ class Walker {
   Foot last_landed_ = Foot::kLeft;
   int footfalls_ = 0;           // Footfalls landed since the stance.
   double previous_steps_[2] = {0.0, 0.0};
-  int blocked_steps_ = 0;
 
   std::vector<Verdict> verdicts_;        // Per obstacle.
   std::vector<ObstacleId> hurdles_;      // To step over, not yet passed.
   std::vector<ObstacleId> avoid_;        // To walk around.
+  int detour_side_ = 0;                  // +1 left, -1 right, 0 no detour under way.
   std::optional<Lock> lock_;
   std::vector<int> swings_over_;         // Per obstacle: swings that passed over it so far.
 

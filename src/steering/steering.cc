@@ -39,31 +39,73 @@ bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid,
   return true;
 }
 
-Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
-                   const Vec2& position, const Vec2& current_heading, const Vec2& target_direction,
-                   double look_ahead_m, const body::Body& body, const SteeringConfig& config,
-                   bool* clear) {
-  const Vec2 target = target_direction.normalized();
-  Vec2 chosen = current_heading;
-  bool found = false;
-  const int samples = static_cast<int>(std::floor(config.max_deviation_deg / kHeadingStepDeg));
-  for (int i = 0; i <= samples && !found; ++i) {
-    // 0, +1, -1, +2, -2 ...: the smallest deviation first, left (a positive yaw) on ties.
+namespace {
+
+// Turns from `current` toward a clear direction `turn` away, by at most the per-step limit. The
+// heading reached must itself be clear; if it is not (the clear direction lies beyond a blocked
+// one), the reachable clear heading nearest the wanted one is taken, and if there is none the
+// walker has no way on.
+Vec2 TurnToward(const world::World& world, std::span<const ObstacleId> avoid, const Vec2& position,
+                const Vec2& current, double turn, double look_ahead_m, const body::Body& body,
+                const SteeringConfig& config, bool* clear) {
+  const double limit = DegToRad(config.max_turn_per_step_deg);
+  const double wanted = std::clamp(turn, -limit, limit);
+  const double step = DegToRad(kHeadingStepDeg);
+  const int samples = static_cast<int>(std::ceil(2.0 * limit / step));
+  for (int i = 0; i <= samples; ++i) {
     for (const int sign : {+1, -1}) {
       if (i == 0 && sign < 0) continue;
-      const Vec2 candidate = RotateByYaw(target, DegToRad(sign * i * kHeadingStepDeg));
-      if (PathIsClear(world, avoid, position, candidate, look_ahead_m, body, config)) {
-        chosen = candidate;
-        found = true;
-        break;
+      const double candidate = wanted + sign * i * step;
+      if (std::abs(candidate) > limit + 1e-9) continue;
+      const Vec2 heading = RotateByYaw(current, candidate).normalized();
+      if (PathIsClear(world, avoid, position, heading, look_ahead_m, body, config)) {
+        if (clear != nullptr) *clear = true;
+        return heading;
       }
     }
   }
-  if (clear != nullptr) *clear = found;
-  // Turn toward it by at most the per-step limit.
-  const double turn = WrapAngle(DirectionToYaw(chosen) - DirectionToYaw(current_heading));
+  if (clear != nullptr) *clear = false;
+  return current;
+}
+
+}  // namespace
+
+Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
+                   const Vec2& position, const Vec2& current_heading, const Vec2& target_direction,
+                   double look_ahead_m, const body::Body& body, const SteeringConfig& config,
+                   bool* clear, int* side) {
+  const Vec2 target = target_direction.normalized();
+  const double current_yaw = DirectionToYaw(current_heading);
   const double limit = DegToRad(config.max_turn_per_step_deg);
-  return RotateByYaw(current_heading, std::clamp(turn, -limit, limit)).normalized();
+  const int samples = static_cast<int>(std::floor(config.max_deviation_deg / kHeadingStepDeg));
+  const int committed = side != nullptr ? *side : 0;
+
+  // The clear heading nearest the target: first among those reachable this step (so that turning
+  // never sweeps the body across what it avoids), then among all. Within each, the committed side
+  // of a detour first (a walker does not swap sides half way round), the smaller deviation first,
+  // then the left.
+  for (const bool reachable_only : {true, false}) {
+    for (const bool committed_only : {true, false}) {
+      if (committed_only && committed == 0) continue;
+      for (int i = 0; i <= samples; ++i) {
+        for (const int sign : {+1, -1}) {
+          if (i == 0 && sign < 0) continue;
+          if (committed_only && i > 0 && sign != committed) continue;
+          const Vec2 candidate = RotateByYaw(target, DegToRad(sign * i * kHeadingStepDeg));
+          const double turn = WrapAngle(DirectionToYaw(candidate) - current_yaw);
+          if (reachable_only && std::abs(turn) > limit + 1e-9) continue;
+          if (!PathIsClear(world, avoid, position, candidate, look_ahead_m, body, config)) {
+            continue;
+          }
+          if (side != nullptr && i > 0 && committed == 0) *side = sign;
+          return TurnToward(world, avoid, position, current_heading, turn, look_ahead_m, body,
+                            config, clear);
+        }
+      }
+    }
+  }
+  if (clear != nullptr) *clear = false;
+  return current_heading;
 }
 
 }  // namespace tauwalk::steering

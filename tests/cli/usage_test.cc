@@ -25,7 +25,8 @@ TEST_F(UsageTest, HelpExitsZero) {
 TEST_F(UsageTest, NoCommandIsUsageError) {
   const CliResult result = Tauwalk({});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err, "");
+  EXPECT_EQ(LinesStartingWith(result.err, "error:").size(), 1u) << result.err;
+  EXPECT_EQ(result.out, "");
 }
 
 TEST_F(UsageTest, UnknownCommandOrOptionIsUsageError) {

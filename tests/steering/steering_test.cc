@@ -61,10 +61,27 @@ TEST(SteeringTest, TheChosenPathKeepsTheBodySideClearance) {
 }
 
 TEST(SteeringTest, TurnsAtMostThirtyDegreesPerStep) {
-  Fixture f = PostAt({1.0, 0.0}, 0.5);
+  // Facing 90 degrees left of the target with nothing in the way: back toward it by 30 degrees.
+  Fixture f = PostAt({-5.0, 5.0});
   const world::World world(f.scene);
-  const Vec2 h = ChooseHeading(world, f.avoid, {0, 0}, {1, 0}, {1, 0}, 8.0, f.body, f.config);
-  EXPECT_NEAR(std::abs(SignedTurnDeg({1, 0}, h)), 30.0, 1e-9);
+  const Vec2 facing = YawToDirection(DegToRad(90.0));
+  const Vec2 h = ChooseHeading(world, f.avoid, {0, 0}, facing, {1, 0}, 8.0, f.body, f.config);
+  EXPECT_NEAR(SignedTurnDeg(facing, h), -30.0, 1e-9);
+}
+
+TEST(SteeringTest, NeverTurnsAcrossWhatItAvoids) {
+  // The way round lies beyond a turn that would sweep the body into the post: the walker keeps to
+  // the clear headings it can reach, or reports none.
+  Fixture f = PostAt({1.2, 0.0}, 0.5);
+  const world::World world(f.scene);
+  bool clear = true;
+  const Vec2 h =
+      ChooseHeading(world, f.avoid, {0, 0}, {1, 0}, {1, 0}, 8.0, f.body, f.config, &clear);
+  if (clear) {
+    EXPECT_TRUE(PathIsClear(world, f.avoid, {0, 0}, h, 8.0, f.body, f.config));
+  } else {
+    EXPECT_EQ(h, Vec2(1, 0));
+  }
 }
 
 TEST(SteeringTest, LowObstaclesNeedOnlyTheFeetClear) {

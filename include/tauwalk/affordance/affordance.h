@@ -15,7 +15,9 @@ struct AffordanceConfig {
   // Step over when height / leg length is below this (the paper's 0.4: people can pass a foot up to
   // ~0.45 m over an obstacle and step up to 0.88 L, less a comfort factor).
   double max_height_over_leg = 0.4;  // (0, 0.88]
-  // Decide about an obstacle in the path once its tau falls below this. [s] (0, 20]
+  // Decide about an obstacle in the path once its tau falls below this; a detour starts then, a few
+  // seconds ahead (Hackney & Cinelli's 3.8 m protective zone is 2.8 s at 1.35 m/s; path changes
+  // begin 1.5-3 s ahead in the literature). [s] (0, 20]
   double decision_tau_s = 3.0;
 };
 

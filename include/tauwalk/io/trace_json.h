@@ -1,4 +1,5 @@
-// tauwalk.trace/1: per actor its body, footsteps, decisions, crossings and goal status (DESIGN.md).
+// tauwalk.trace/1 (DESIGN.md, docs/formats.md): per actor its body, footsteps, decisions, crossings
+// and goal status.
 #pragma once
 
 #include <string>
@@ -10,8 +11,10 @@
 namespace tauwalk::io {
 
 // Serialises a run. Numbers are rounded to micro-units (1e-6 m, s) so the file reads well and is
-// byte-identical for identical runs. Crossing fractions and clearances are the measured ones from
-// `metrics`, so the trace says what the feet did, not what the planner meant.
+// byte-identical for identical runs; keys come in a fixed order. Crossing fractions and clearances
+// are the measured ones from `metrics` (matched to the run's actors by id), so the trace says what
+// the feet did, not what the planner meant; a crossing with no trail swing has null trail fields.
+// Obstacles are named by their scene id. Never throws.
 std::string TraceToJson(const world::World& world, const sim::RunRecord& run,
                         const eval::RunMetrics& metrics);
 

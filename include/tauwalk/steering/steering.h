@@ -17,9 +17,6 @@ struct SteeringConfig {
   // Kept between the body's side (half the shoulder width from the centre line) and an obstacle
   // walked around: the 0.30 m lateral protective zone of Hackney & Cinelli 2013. [m] [>= 0]
   double side_clearance_m = 0.30;
-  // Start deviating for an obstacle whose tau falls below this: a few seconds ahead (Hackney &
-  // Cinelli's 3.8 m zone is 2.8 s at 1.35 m/s). [s] (0, 20]
-  double onset_tau_s = 3.0;
   // Largest change of heading from one step to the next. [deg] (0, 90]
   double max_turn_per_step_deg = 30.0;
   // Widest deviation from the direction of the target that is considered. [deg] (0, 180]
@@ -43,12 +40,15 @@ bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid,
                  const body::Body& body, const SteeringConfig& config);
 
 // Picks the heading for the coming step: the direction closest to `target_direction` whose path is
-// clear (PathIsClear), then turned toward from `current_heading` by at most max_turn_per_step_deg.
-// Ties go to the left (a positive yaw). `clear`, if given, says whether any direction within
-// max_deviation_deg was clear; when none is, the current heading is kept.
+// clear (PathIsClear), preferring one reachable within max_turn_per_step_deg of `current_heading`,
+// so that a turn never sweeps across what is avoided; otherwise it turns toward the nearest clear
+// direction by at most that much. Ties go to the left (a positive yaw). `side`, if given, is the side
+// of a detour under way (+1 left, -1 right, 0 none): that side is tried first, and a new detour's
+// side is written back. `clear`, if given, says whether any direction within max_deviation_deg was
+// clear; when none is, the current heading is kept.
 Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
                    const Vec2& position, const Vec2& current_heading, const Vec2& target_direction,
                    double look_ahead_m, const body::Body& body, const SteeringConfig& config,
-                   bool* clear = nullptr);
+                   bool* clear = nullptr, int* side = nullptr);
 
 }  // namespace tauwalk::steering
