@@ -16,6 +16,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(TinyGLTF CONFIG REQUIRED)
 
 include(cmake/TauwalkModule.cmake)
 

@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
-# Installs everything tauwalk needs to build and test, from Debian's packages.
+# Installs everything tauwalk needs to build and test, from Debian's packages and the npm registry.
 # Idempotent and non-interactive: packages already present are left alone; `apt-get update` runs once,
-# only when something is missing.
+# only when something is missing; `npm ci` runs only when the consumers' node_modules is missing or
+# older than its lock file.
 set -euo pipefail
+
+root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(
   build-essential cmake
-  libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtinygltf-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   python3
+  # Real consumers of our exports, run by tests/consumers: Blender imports the BVH files.
+  blender
 )
 
 missing=()
@@ -17,6 +22,10 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# Node.js and npm run the Khronos glTF-Validator. A machine may already have them from elsewhere
+# (another vendor's nodejs package bundles npm): install Debian's only when the command is absent.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
@@ -27,4 +36,18 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all packages present"
+fi
+
+# The npm packages pinned by tools/consumers/package-lock.json (the glTF validator).
+consumers_dir="${root_dir}/tools/consumers"
+if [[ -f "${consumers_dir}/package-lock.json" ]]; then
+  if [[ ! -d "${consumers_dir}/node_modules" ||
+        "${consumers_dir}/package-lock.json" -nt "${consumers_dir}/node_modules" ]]; then
+    echo "setup: npm ci in tools/consumers"
+    (cd "${consumers_dir}" && npm ci --no-audit --no-fund)
+    # npm ci may leave the folder's time older than the lock file; mark it as up to date.
+    touch "${consumers_dir}/node_modules"
+  else
+    echo "setup: tools/consumers/node_modules up to date"
+  fi
 fi

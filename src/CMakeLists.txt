@@ -1,5 +1,5 @@
 # One library per module, in dependency order. Each module's sources are listed in its own folder.
-foreach(module core scene world body perception affordance steering gait sim eval io)
+foreach(module core scene world body animation perception affordance steering gait sim eval io)
   add_subdirectory(${module})
 endforeach()
 
@@ -7,5 +7,6 @@ endforeach()
 add_library(tauwalk INTERFACE)
 add_library(tauwalk::tauwalk ALIAS tauwalk)
 target_link_libraries(tauwalk INTERFACE tauwalk::core tauwalk::scene tauwalk::world tauwalk::body
-                                        tauwalk::perception tauwalk::affordance tauwalk::steering
-                                        tauwalk::gait tauwalk::sim tauwalk::eval tauwalk::io)
+                                        tauwalk::animation tauwalk::perception tauwalk::affordance
+                                        tauwalk::steering tauwalk::gait tauwalk::sim tauwalk::eval
+                                        tauwalk::io)

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tauwalk/animation/pose_synthesis.h"
 #include "tauwalk/sim/sim_config.h"
 
 namespace tauwalk::cli {
@@ -13,11 +14,12 @@ struct RunOptions {
   std::string scene_path;          // Empty: the built-in street.
   std::string output_dir = "out";  // Replaced as a whole when the run succeeds.
   sim::SimConfig config;           // Defaults, with the options given on the command line.
+  animation::PoseConfig pose;      // Full-body animation (frame rate).
   bool quiet = false;              // Nothing on stdout; errors still go to stderr.
 };
 
-// `tauwalk run [SCENE] [-o DIR] ...`: simulates, evaluates, writes trace.json, metrics.json and
-// scene.json to DIR, prints a summary.
+// `tauwalk run [SCENE] [-o DIR] ...`: simulates, evaluates, animates, writes trace.json,
+// metrics.json, scene.json, <actor>.bvh for every actor and scene.glb to DIR, prints a summary.
 int RunCommand(const RunOptions& options);
 
 // `tauwalk validate FILE...`: every error of every file; "FILE: ok (...)" for the good ones.

@@ -59,6 +59,10 @@ void AddRunOptions(CLI::App& run, RunOptions& options) {
       ->check(CLI::Range(0.0, 86400.0))
       ->check(kFinite)
       ->capture_default_str();
+  run.add_option("--fps", options.pose.fps, "Frames per second of the BVH and glTF animation")
+      ->check(CLI::Range(1.0, 240.0))
+      ->check(kFinite)
+      ->capture_default_str();
   run.add_flag("-q,--quiet", options.quiet, "Print nothing on stdout (errors still go to stderr)");
 }
 

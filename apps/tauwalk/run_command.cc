@@ -1,5 +1,6 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -8,7 +9,11 @@
 #include "exit_codes.h"
 #include "scene_input.h"
 #include "summary.h"
+#include "tauwalk/animation/pose_synthesis.h"
+#include "tauwalk/animation/skeleton.h"
 #include "tauwalk/eval/metrics.h"
+#include "tauwalk/io/bvh.h"
+#include "tauwalk/io/gltf.h"
 #include "tauwalk/io/metrics_json.h"
 #include "tauwalk/io/output_dir.h"
 #include "tauwalk/io/trace_json.h"
@@ -27,6 +32,24 @@ std::string FullPath(const std::string& dir, const std::string& name) {
   fs::path base = fs::absolute(fs::path(dir), ec);
   if (ec) base = fs::path(dir);
   return (base / name).lexically_normal().string();
+}
+
+// A file name for an actor's BVH: its id with anything but letters, digits, '-', '_' and '.'
+// replaced, made unique among the actors by a numeric suffix.
+std::string BvhFileName(const std::string& id, std::vector<std::string>& taken) {
+  std::string stem;
+  for (const char c : id) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_' || c == '.';
+    stem += safe ? c : '_';
+  }
+  if (stem.empty() || stem.front() == '.') stem = "actor" + stem;
+  std::string name = stem + ".bvh";
+  for (int i = 2; std::find(taken.begin(), taken.end(), name) != taken.end(); ++i) {
+    name = stem + "_" + std::to_string(i) + ".bvh";
+  }
+  taken.push_back(name);
+  return name;
 }
 
 std::string WithNewline(std::string text) {
@@ -58,11 +81,28 @@ int RunCommand(const RunOptions& options) {
   }
   const eval::RunMetrics metrics = eval::Evaluate(world, run.value());
 
-  const std::vector<io::OutputFile> files = {
+  std::vector<io::OutputFile> files = {
       {"trace.json", io::TraceToJson(world, run.value(), metrics)},
       {"metrics.json", io::MetricsToJson(metrics)},
       {"scene.json", WithNewline(scene::SceneToJson(scene.value()))},
   };
+  // Full-body animation of every actor: one BVH each, and all of them in scene.glb.
+  std::vector<io::GltfActor> animated;
+  std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "scene.glb"};
+  for (const sim::ActorRecord& actor : run->actors) {
+    io::GltfActor a;
+    a.name = actor.name;
+    a.skeleton = animation::MakeSkeleton(actor.body);
+    a.clip = animation::SynthesizeClip(actor, a.skeleton, world, options.pose);
+    files.push_back({BvhFileName(actor.name, taken), io::BvhToText(a.skeleton, a.clip)});
+    animated.push_back(std::move(a));
+  }
+  const Result<std::vector<std::uint8_t>> glb = io::WriteGlb(world, animated);
+  if (!glb.ok()) {
+    PrintErrors(glb.errors());
+    return kExitFailure;
+  }
+  files.push_back({"scene.glb", std::string(glb->begin(), glb->end())});
   if (Status written = io::WriteOutputDir(options.output_dir, files); !written.ok()) {
     PrintErrors(written.errors());
     return kExitFailure;

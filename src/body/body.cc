@@ -61,10 +61,10 @@ Result<Body> MakeBody(double height, double speed, const scene::BodyOverrides& o
     const char* field;
     double value;
   };
-  for (const Check& c : {Check{"eye_height", b.eye_height}, Check{"leg_length", b.leg_length},
-                         Check{"foot_length", b.foot_length},
-                         Check{"shoulder_width", b.shoulder_width},
-                         Check{"step_length", b.step_length}, Check{"step_time", b.step_time}}) {
+  for (const Check& c :
+       {Check{"eye_height", b.eye_height}, Check{"leg_length", b.leg_length},
+        Check{"foot_length", b.foot_length}, Check{"shoulder_width", b.shoulder_width},
+        Check{"step_length", b.step_length}, Check{"step_time", b.step_time}}) {
     if (!Positive(c.value)) return OverrideError(c.field, "expected a value > 0");
   }
   if (!(b.step_width >= 0.0) || !std::isfinite(b.step_width)) {

@@ -30,7 +30,8 @@ std::vector<FractionPair> FractionCandidates(const GaitConfig& config) {
   for (int i = -2; i <= 2; ++i) {
     for (int j = -2; j <= 2; ++j) {
       if (i == 0 && j == 0) continue;
-      tolerance.push_back({config.lead_fraction + 0.5 * tol * i, config.trail_fraction + 0.5 * tol * j});
+      tolerance.push_back(
+          {config.lead_fraction + 0.5 * tol * i, config.trail_fraction + 0.5 * tol * j});
     }
   }
   for (double lead = 0.50; lead <= 0.951; lead += 0.05) {
@@ -44,7 +45,8 @@ std::vector<FractionPair> FractionCandidates(const GaitConfig& config) {
   }
   const auto by_distance = [&](const FractionPair& a, const FractionPair& b) {
     const auto d = [&](const FractionPair& p) {
-      return std::pow(p.lead - config.lead_fraction, 2) + std::pow(p.trail - config.trail_fraction, 2);
+      return std::pow(p.lead - config.lead_fraction, 2) +
+             std::pow(p.trail - config.trail_fraction, 2);
     };
     const double da = d(a), db = d(b);
     if (da != db) return da < db;

@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tauwalk/core/easing.h"
+
 namespace tauwalk::gait {
-namespace {
 
-// 3x^2 - 2x^3: rises from 0 to 1 with zero slope at both ends, so the sole leaves and meets the
-// ground tangentially and the hold is entered without a kink.
-double SmoothStep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
-}  // namespace
-
+// The sole rises and falls along SmoothStep: it leaves and meets the ground tangentially and enters
+// the hold without a kink.
 double SoleHeightAt(const sim::Footstep& step, double s) {
   if (s <= 0.0 || s >= 1.0) return 0.0;
   const double begin = std::clamp(step.hold_begin, 1e-3, 1.0 - 1e-3);
@@ -38,8 +32,7 @@ std::optional<double> CrossingFraction(const world::Obstacle& obstacle, const Ve
 }
 
 std::optional<world::Interval> FootOverInterval(const world::Obstacle& obstacle,
-                                                const sim::Footstep& step,
-                                                const body::Body& body) {
+                                                const sim::Footstep& step, const body::Body& body) {
   const Vec2 d = step.to - step.from;
   const double length = d.norm();
   if (length < 1e-9) return std::nullopt;
@@ -47,7 +40,8 @@ std::optional<world::Interval> FootOverInterval(const world::Obstacle& obstacle,
       world::StripInterval(obstacle, step.from, d / length, 0.5 * body.foot_width);
   if (!strip) return std::nullopt;
   // The foot centre at distance t along the swing has its toe at t + toe and its heel at t - heel;
-  // some part of the foot is over the strip's interval [lo, hi] while t is in [lo - toe, hi + heel].
+  // some part of the foot is over the strip's interval [lo, hi] while t is in [lo - toe, hi +
+  // heel].
   const double lo = std::max(strip->lo - body.toe_ahead_of_centre, 0.0);
   const double hi = std::min(strip->hi + body.heel_behind_centre, length);
   if (lo > hi) return std::nullopt;

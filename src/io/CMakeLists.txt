@@ -1,4 +1,4 @@
 tauwalk_module(io
-  SOURCES json_format.cc trace_json.cc metrics_json.cc output_dir.cc
-  DEPENDS tauwalk::core tauwalk::world tauwalk::sim tauwalk::eval
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+  SOURCES json_format.cc trace_json.cc metrics_json.cc output_dir.cc bvh.cc gltf.cc
+  DEPENDS tauwalk::core tauwalk::world tauwalk::sim tauwalk::eval tauwalk::animation
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

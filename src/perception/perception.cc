@@ -110,8 +110,8 @@ void PerceiveAll(const world::World& world, const Eye& before, const Eye& now, d
   out.clear();
   world.QueryDisc(now.position, config.range_m, scratch);
   for (const ObstacleId id : scratch) {
-    if (std::optional<Percept> p = PerceiveObstacle(world.obstacle(id), before, now, dt,
-                                                    corridor_half_width, config)) {
+    if (std::optional<Percept> p =
+            PerceiveObstacle(world.obstacle(id), before, now, dt, corridor_half_width, config)) {
       out.push_back(*p);
     }
   }

@@ -17,10 +17,15 @@ constexpr double kGoalRadiusM = 0.3;
 constexpr double kSteeringLookAheadM = 8.0;
 // A final step shorter than this fraction of the normal one is folded into the closing step.
 constexpr double kShortestFinalStep = 0.25;
-// Lateral margin added to the feet's reach when deciding whether a low obstacle is in their way. [m]
+// Lateral margin added to the feet's reach when deciding whether a low obstacle is in their way.
+// [m]
 constexpr double kFeetLateralMarginM = 0.03;
-// How far inside an obstacle's lateral extent each foot's line must run to count as passing over it.
+// How far inside an obstacle's lateral extent each foot's line must run to count as passing over
+// it.
 constexpr double kLineOverMarginM = 0.05;
+// The part of a normal swing (fractions of its length) over which the sole holds its clearance.
+constexpr double kNormalHoldBegin = 0.3;
+constexpr double kNormalHoldEnd = 0.7;
 
 double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
 int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
@@ -106,8 +111,7 @@ void Walker::Perceive(double t, double dt) {
         above_knee ? (p.lateral_max_over_eye >= -body && p.lateral_min_over_eye <= body)
                    : p.in_path;
     if (!in_the_way) continue;
-    const affordance::Verdict v =
-        affordance::Decide(p, body_, config_.affordance, config_.gait);
+    const affordance::Verdict v = affordance::Decide(p, body_, config_.affordance, config_.gait);
     Decision d;
     d.obstacle = p.obstacle;
     d.t_s = t;
@@ -115,8 +119,8 @@ void Walker::Perceive(double t, double dt) {
     d.height_over_eye = p.height_over_eye;
     d.height_over_leg = v.height_over_leg;
     d.depth_over_step = v.depth_in_steps;
-    d.action = v.affordance == affordance::Affordance::kStepOver ? Action::kStepOver
-                                                                  : Action::kWalkAround;
+    d.action =
+        v.affordance == affordance::Affordance::kStepOver ? Action::kStepOver : Action::kWalkAround;
     d.reason = v.reason;
     record_.decisions.push_back(d);
     if (d.action == Action::kStepOver) {
@@ -183,8 +187,8 @@ void Walker::PlanNextStep(double t) {
     End(t, EndReason::kTimeLimit);
     return;
   }
-  while (!TargetIsGoal() &&
-         (waypoints_[next_waypoint_] - root.position).norm() <= config_.steering.waypoint_radius_m) {
+  while (!TargetIsGoal() && (waypoints_[next_waypoint_] - root.position).norm() <=
+                                config_.steering.waypoint_radius_m) {
     ++next_waypoint_;
   }
 
@@ -211,9 +215,9 @@ void Walker::PlanNextStep(double t) {
   if (to_target.norm() > 1e-6) {
     const Vec2 target_direction = to_target.normalized();
     std::erase_if(avoid_, [&](ObstacleId id) {
-      const bool in_the_way = !steering::PathIsClear(world_, std::span(&id, 1), root.position,
-                                                     target_direction, to_target.norm(), body_,
-                                                     config_.steering);
+      const bool in_the_way =
+          !steering::PathIsClear(world_, std::span(&id, 1), root.position, target_direction,
+                                 to_target.norm(), body_, config_.steering);
       if (!in_the_way) verdicts_[id.index()] = Verdict::kNone;
       return !in_the_way;
     });
@@ -290,6 +294,10 @@ void Walker::PlanNextStep(double t) {
   step.land_s = t + duration;
   step.lift_s = t + std::min(body_.double_support, 0.45) * duration;
   step.apex_m = config_.gait.normal_clearance_over_leg * body_.leg_length;
+  // The toe passes lowest through mid swing (minimum toe clearance), rising from toe-off and
+  // falling to the heel strike around it.
+  step.hold_begin = kNormalHoldBegin;
+  step.hold_end = kNormalHoldEnd;
   ShapeSwing(step);
   record_.footsteps.push_back(step);
   pending_step_length_ = (step.to - planted).dot(heading);
@@ -309,9 +317,8 @@ void Walker::CollectHurdles(double t, const RootKey& root, const Vec2& heading, 
   before.position = RootAtTime(t - dt).position;
   const double approach = std::max((now.position - before.position).dot(heading) / dt, 1e-6);
   for (const ObstacleId id : hurdles_) {
-    const std::optional<perception::Percept> p =
-        perception::PerceiveObstacle(world_.obstacle(id), before, now, dt,
-                                     FeetCorridorHalfWidth(), config_.perception);
+    const std::optional<perception::Percept> p = perception::PerceiveObstacle(
+        world_.obstacle(id), before, now, dt, FeetCorridorHalfWidth(), config_.perception);
     HurdleMemory* memory = nullptr;
     for (HurdleMemory& m : memories_) {
       if (m.obstacle == id) memory = &m;
@@ -336,9 +343,8 @@ void Walker::CollectHurdles(double t, const RootKey& root, const Vec2& heading, 
         const std::optional<perception::Percept> q = perception::PerceiveObstacle(
             world_.obstacle(id), line_before, line_now, dt, 0.0, config_.perception);
         const bool on_line = q && q->in_path && q->tau_s && q->tau_far_s;
-        memory->middle[FootIndex(foot)] =
-            on_line ? approach * 0.5 * (*q->tau_s + *q->tau_far_s)
-                    : 0.5 * (memory->near + memory->far);
+        memory->middle[FootIndex(foot)] = on_line ? approach * 0.5 * (*q->tau_s + *q->tau_far_s)
+                                                  : 0.5 * (memory->near + memory->far);
       }
     }
     // Once under the eye an obstacle is out of sight; the actor goes by where it saw it last and
@@ -419,11 +425,11 @@ double Walker::ChooseStepLength(double t, const RootKey& root, const Vec2& headi
   }
 
   // The nearest hurdle whose tau, counted from the coming footfall, is within look_ahead steps --
-  // tau(obstacle) - tau(foot) < 2 t_s, the paper's rule -- or one step more. The extra step lets the
-  // planner choose which footfall leads: a deep obstacle met in an unlucky phase of the gait cannot
-  // be given 0.8 / 0.35 by the last two steps alone (0.6-1.4 of normal). The adjustments themselves
-  // stay within the last two steps: a plan whose lead lands four footfalls ahead keeps this step
-  // normal and is not locked in.
+  // tau(obstacle) - tau(foot) < 2 t_s, the paper's rule -- or one step more. The extra step lets
+  // the planner choose which footfall leads: a deep obstacle met in an unlucky phase of the gait
+  // cannot be given 0.8 / 0.35 by the last two steps alone (0.6-1.4 of normal). The adjustments
+  // themselves stay within the last two steps: a plan whose lead lands four footfalls ahead keeps
+  // this step normal and is not locked in.
   for (const gait::Hurdle& h : keep_out_) {
     // Already under the feet (the trail foot still to pass it): nothing left to time.
     if (h.near < context.toe + config_.gait.edge_margin_m) continue;
@@ -446,10 +452,12 @@ double Walker::ChooseStepLength(double t, const RootKey& root, const Vec2& headi
   const double lo = config_.gait.min_step_ratio * nominal;
   const double hi = config_.gait.max_step_ratio * nominal;
   for (double d = 0.005; d <= hi - lo; d += 0.005) {
-    if (nominal - d >= lo && gait::FootfallIsClear(context, nominal - d, config_.gait.edge_margin_m)) {
+    if (nominal - d >= lo &&
+        gait::FootfallIsClear(context, nominal - d, config_.gait.edge_margin_m)) {
       return nominal - d;
     }
-    if (nominal + d <= hi && gait::FootfallIsClear(context, nominal + d, config_.gait.edge_margin_m)) {
+    if (nominal + d <= hi &&
+        gait::FootfallIsClear(context, nominal + d, config_.gait.edge_margin_m)) {
       return nominal + d;
     }
   }

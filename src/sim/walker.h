@@ -1,5 +1,5 @@
-// One actor's locomotion controller: perception, decisions, steering and footstep planning, driven by
-// the simulation's fixed step. Private to the sim module.
+// One actor's locomotion controller: perception, decisions, steering and footstep planning, driven
+// by the simulation's fixed step. Private to the sim module.
 #pragma once
 
 #include <optional>
@@ -32,8 +32,8 @@ class Walker {
   enum class Verdict : std::uint8_t { kNone, kStepOver, kWalkAround };
   struct Lock {
     ObstacleId obstacle;
-    int lead_landing = 0;        // Absolute footfall index.
-    bool narrow = false;         // The feet close in over a narrow obstacle.
+    int lead_landing = 0;         // Absolute footfall index.
+    bool narrow = false;          // The feet close in over a narrow obstacle.
     double lateral_centre = 0.0;  // Its middle, left of the walking line. [m]
     double lateral_half = 0.0;    // Half the step width used over it. [m]
   };
@@ -74,17 +74,17 @@ class Walker {
   double next_footfall_s_ = 0.0;
   double pending_step_length_ = 0.0;
 
-  Vec2 planted_[2];             // Left, right foot centres.
+  Vec2 planted_[2];  // Left, right foot centres.
   Foot last_landed_ = Foot::kLeft;
-  int footfalls_ = 0;           // Footfalls landed since the stance.
+  int footfalls_ = 0;  // Footfalls landed since the stance.
   double previous_steps_[2] = {0.0, 0.0};
 
-  std::vector<Verdict> verdicts_;        // Per obstacle.
-  std::vector<ObstacleId> hurdles_;      // To step over, not yet passed.
-  std::vector<ObstacleId> avoid_;        // To walk around.
-  int detour_side_ = 0;                  // +1 left, -1 right, 0 no detour under way.
+  std::vector<Verdict> verdicts_;    // Per obstacle.
+  std::vector<ObstacleId> hurdles_;  // To step over, not yet passed.
+  std::vector<ObstacleId> avoid_;    // To walk around.
+  int detour_side_ = 0;              // +1 left, -1 right, 0 no detour under way.
   std::optional<Lock> lock_;
-  std::vector<int> swings_over_;         // Per obstacle: swings that passed over it so far.
+  std::vector<int> swings_over_;  // Per obstacle: swings that passed over it so far.
 
   // Caller-owned buffers reused every update.
   std::vector<perception::Percept> percepts_;

@@ -22,15 +22,15 @@ double RequiredClearance(const world::Obstacle& obstacle, const body::Body& body
   return 0.5 * body.step_width + 0.5 * body.foot_width + config.low_obstacle_margin_m;
 }
 
-bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid,
-                 const Vec2& position, const Vec2& direction, double look_ahead_m,
-                 const body::Body& body, const SteeringConfig& config) {
+bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid, const Vec2& position,
+                 const Vec2& direction, double look_ahead_m, const body::Body& body,
+                 const SteeringConfig& config) {
   for (const ObstacleId id : avoid) {
     const world::Obstacle& o = world.obstacle(id);
     const double distance_now = world::DistanceTo(o, position);
     // Already closer than planned (passing it): only require not getting closer.
-    const double clearance = std::min(RequiredClearance(o, body, config) + kPlanningSlackM,
-                                      distance_now - 1e-3);
+    const double clearance =
+        std::min(RequiredClearance(o, body, config) + kPlanningSlackM, distance_now - 1e-3);
     if (clearance <= 0.0) return false;
     const std::optional<world::Interval> strip =
         world::StripInterval(o, position, direction, clearance);

@@ -59,9 +59,8 @@ TEST(AffordanceTest, ALowObstacleTooDeepForOneStepIsWalkedAround) {
 TEST(AffordanceTest, DepthLimitFollowsFromFootAndLongestStep) {
   const body::Body b = BodyOf(1.75);
   const gait::GaitConfig g;
-  const double expected =
-      2.0 * ((1.0 - g.lead_fraction) * 2.0 * g.max_step_ratio -
-             (b.heel_behind_centre + g.edge_margin_m) / b.step_length);
+  const double expected = 2.0 * ((1.0 - g.lead_fraction) * 2.0 * g.max_step_ratio -
+                                 (b.heel_behind_centre + g.edge_margin_m) / b.step_length);
   EXPECT_NEAR(MaxDepthInSteps(b, g), expected, 1e-12);
   // About half a metre for an adult.
   EXPECT_GT(MaxDepthInSteps(b, g) * b.step_length, 0.45);

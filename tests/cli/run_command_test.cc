@@ -12,7 +12,9 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-const std::set<std::string> kOutputFiles = {"metrics.json", "scene.json", "trace.json"};
+// The built-in street has one actor, "walker".
+const std::set<std::string> kOutputFiles = {"metrics.json", "scene.glb", "scene.json", "trace.json",
+                                            "walker.bvh"};
 
 using RunCommandTest = CliTest;
 

@@ -11,8 +11,9 @@ TEST(ResultTest, HoldsAValueOrEveryError) {
   const Result<int> ok = 3;
   ASSERT_TRUE(ok.ok());
   EXPECT_EQ(ok.value(), 3);
-  const Result<int> bad = std::vector<Error>{{ErrorCode::kSchema, "a.json", "/x", "expected a number"},
-                                             {ErrorCode::kInvalidValue, "a.json", "/y", "too big"}};
+  const Result<int> bad =
+      std::vector<Error>{{ErrorCode::kSchema, "a.json", "/x", "expected a number"},
+                         {ErrorCode::kInvalidValue, "a.json", "/y", "too big"}};
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.errors().size(), 2u);
 }

@@ -31,7 +31,8 @@ Hurdle HurdleAt(double near, double depth) {
 // Footfall positions of a plan: 0, then the running sum of its steps.
 std::vector<double> Positions(const PlannerContext& c, const CrossingPlan& plan) {
   std::vector<double> p{-c.previous_steps[0] - c.previous_steps[1], -c.previous_steps[0], 0.0};
-  for (int i = 0; i < plan.step_count; ++i) p.push_back(p.back() + plan.steps[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < plan.step_count; ++i)
+    p.push_back(p.back() + plan.steps[static_cast<std::size_t>(i)]);
   return p;  // p[n + 2] is footfall n
 }
 
@@ -41,7 +42,8 @@ void ExpectCrossesAsPlanned(const PlannerContext& c, const Hurdle& h, const Cros
   const std::vector<double> p = Positions(c, plan);
   const auto at = [&](int n) { return p[static_cast<std::size_t>(n + 2)]; };
   const int m = plan.lead_landing;
-  EXPECT_NEAR((h.middle[m & 1] - at(m - 2)) / (at(m) - at(m - 2)), plan.lead_fraction, kFractionTolerance);
+  EXPECT_NEAR((h.middle[m & 1] - at(m - 2)) / (at(m) - at(m - 2)), plan.lead_fraction,
+              kFractionTolerance);
   EXPECT_NEAR((h.middle[(m + 1) & 1] - at(m - 1)) / (at(m + 1) - at(m - 1)), plan.trail_fraction,
               kFractionTolerance);
   EXPECT_LE(at(m - 1) + kToe + g.edge_margin_m, h.near + 1e-9);

@@ -7,3 +7,13 @@ tauwalk_test(io_output_dir_test
 tauwalk_test(io_json_test
   SOURCES io_test_data.cc trace_json_test.cc metrics_json_test.cc
   DEPENDS tauwalk::io tauwalk::world tauwalk::sim tauwalk::eval nlohmann_json::nlohmann_json)
+
+# BVH writer and reader; the reference checker (shared/tools/bvhcheck.py) reads what we write.
+tauwalk_test(io_bvh_test
+  SOURCES bvh_test.cc
+  DEPENDS tauwalk::io tauwalk::animation nlohmann_json::nlohmann_json)
+
+# The glb writer, read back with tinygltf (fixtures shared with the consumer tests).
+tauwalk_test(io_gltf_test
+  SOURCES gltf_test.cc
+  DEPENDS tauwalk::io tauwalk::world tauwalk::scene TinyGLTF::TinyGLTF)

@@ -46,9 +46,7 @@ struct Approach {
   Eye before;
   Eye now;
 };
-Approach WalkingAlongX(double speed) {
-  return {EyeAt({-speed * kDt, 0.0}), EyeAt({0.0, 0.0})};
-}
+Approach WalkingAlongX(double speed) { return {EyeAt({-speed * kDt, 0.0}), EyeAt({0.0, 0.0})}; }
 
 TEST(TauTest, EqualsDistanceOverSpeedForSpeedsAndDistancesPeopleMeet) {
   const PerceptionConfig config;
@@ -159,8 +157,8 @@ TEST(FieldOfViewTest, ObstaclesBehindOrOutsideTheFieldAreNotSeen) {
   config.range_m = 10.0;
   const Approach a = WalkingAlongX(1.3);
   // 70 degrees off the heading: outside a 120 degree field.
-  const world::Obstacle side = Cylinder({std::cos(DegToRad(70.0)) * 4.0, std::sin(DegToRad(70.0)) * 4.0},
-                                        0.1, 1.0);
+  const world::Obstacle side =
+      Cylinder({std::cos(DegToRad(70.0)) * 4.0, std::sin(DegToRad(70.0)) * 4.0}, 0.1, 1.0);
   EXPECT_FALSE(PerceiveObstacle(side, a.before, a.now, kDt, 0.3, config).has_value());
   config.field_of_view_deg = 160.0;
   EXPECT_TRUE(PerceiveObstacle(side, a.before, a.now, kDt, 0.3, config).has_value());

@@ -34,15 +34,16 @@ TEST_P(ReferenceCheckerTest, AgreesWithTracecheck) {
   const std::filesystem::path tool =
       std::filesystem::path(TAUWALK_SHARED_DIR) / "tools" / "tracecheck.py";
   if (!std::filesystem::exists(tool)) GTEST_SKIP() << "no reference checker at " << tool;
-  const ScenarioRun r = GetParam() == "street" ? RunScene(scene::StreetScene())
-                                                : RunSceneFile(GetParam());
+  const ScenarioRun r =
+      GetParam() == "street" ? RunScene(scene::StreetScene()) : RunSceneFile(GetParam());
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("tauwalk_tracecheck_" + GetParam());
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "trace.json") << io::TraceToJson(*r.world, r.run, r.metrics);
   std::ofstream(dir / "scene.json") << scene::SceneToJson(r.scene);
-  const std::string out = RunCommand("python3 " + tool.string() + " " + (dir / "trace.json").string() +
-                                     " " + (dir / "scene.json").string());
+  const std::string out =
+      RunCommand("python3 " + tool.string() + " " + (dir / "trace.json").string() + " " +
+                 (dir / "scene.json").string());
   std::filesystem::remove_all(dir);
   const nlohmann::json checked = nlohmann::json::parse(out, nullptr, false);
   ASSERT_FALSE(checked.is_discarded()) << out;

@@ -17,8 +17,8 @@ constexpr double kClearanceToleranceM = 0.01;
 double LargestTurnPerStep(const sim::ActorRecord& a) {
   double largest = 0.0;
   for (std::size_t i = 1; i < a.footsteps.size(); ++i) {
-    largest = std::max(largest, std::abs(RadToDeg(WrapAngle(a.footsteps[i].to_yaw -
-                                                            a.footsteps[i - 1].to_yaw))));
+    largest = std::max(
+        largest, std::abs(RadToDeg(WrapAngle(a.footsteps[i].to_yaw - a.footsteps[i - 1].to_yaw))));
   }
   return largest;
 }
@@ -43,8 +43,7 @@ TEST(WalkAroundTest, WalksAroundLetterBox) {
   // The box stands 0.15 m to the right of the line (+z is to the right when walking along +x), so
   // the smaller deviation passes it on the left, at z < 0.
   const sim::ActorRecord& walker = r.record("walker");
-  const sim::RootKey abreast = sim::RootAt(walker, walker.root.front().t +
-                                                       7.0 / walker.body.speed);
+  const sim::RootKey abreast = sim::RootAt(walker, walker.root.front().t + 7.0 / walker.body.speed);
   EXPECT_LT(abreast.position.y(), 0.0);
 }
 

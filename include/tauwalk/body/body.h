@@ -1,7 +1,7 @@
 // Body proportions and the normal gait, scaled from standing height.
 //
-// Ratios are Winter's (Drillis & Contini) anthropometry, human-locomotion-data.md section 4; the gait
-// figures come from section 3 (speed, cadence, step length, stance and double support).
+// Ratios are Winter's (Drillis & Contini) anthropometry, human-locomotion-data.md section 4; the
+// gait figures come from section 3 (speed, cadence, step length, stance and double support).
 #pragma once
 
 #include "tauwalk/core/result.h"
@@ -25,30 +25,30 @@ inline constexpr double kReferenceSpeed = 1.35;  // [m/s] Bohannon 1997 / Andrew
 // Step width: ~10 cm for a 1.75 m adult (section 3), scaled with height.
 inline constexpr double kStepWidthRatio = 0.10 / 1.75;
 
-// Where the foot centre sits: the midpoint of the ankle and the ball of the foot (DESIGN.md). Measured
-// from the heel along the foot, the ankle is at ~0.23 and the ball at ~0.72 of foot length, so the
-// centre is at 0.475: 0.475 F of foot behind it and 0.525 F in front.
+// Where the foot centre sits: the midpoint of the ankle and the ball of the foot (DESIGN.md).
+// Measured from the heel along the foot, the ankle is at ~0.23 and the ball at ~0.72 of foot
+// length, so the centre is at 0.475: 0.475 F of foot behind it and 0.525 F in front.
 inline constexpr double kAnkleFromHeelRatio = 0.23;  // of foot length
 inline constexpr double kBallFromHeelRatio = 0.72;   // of foot length
 
 struct Body {
-  double height = 0.0;           // Standing height H. [m] [> 0]
-  double eye_height = 0.0;       // e. [m] [> 0]
-  double leg_length = 0.0;       // L = hip-joint height. [m] [> 0]
-  double knee_height = 0.0;      // [m]
-  double ankle_height = 0.0;     // [m]
-  double foot_length = 0.0;      // Heel to toe tip. [m] [> 0]
-  double foot_width = 0.0;       // [m] [> 0]
-  double heel_behind_centre = 0.0;  // Foot centre to heel. [m] [> 0]
+  double height = 0.0;               // Standing height H. [m] [> 0]
+  double eye_height = 0.0;           // e. [m] [> 0]
+  double leg_length = 0.0;           // L = hip-joint height. [m] [> 0]
+  double knee_height = 0.0;          // [m]
+  double ankle_height = 0.0;         // [m]
+  double foot_length = 0.0;          // Heel to toe tip. [m] [> 0]
+  double foot_width = 0.0;           // [m] [> 0]
+  double heel_behind_centre = 0.0;   // Foot centre to heel. [m] [> 0]
   double toe_ahead_of_centre = 0.0;  // Foot centre to toe tip. [m] [> 0]
-  double shoulder_width = 0.0;   // [m] [> 0]
-  double hip_width = 0.0;        // [m] [> 0]
-  double speed = 0.0;            // Preferred forward speed v. [m/s] [> 0]
-  double step_length = 0.0;      // Normal step length s (one foot's landing to the other's). [m] [> 0]
-  double step_time = 0.0;        // Normal step time t_s = s / v. [s] [> 0]
-  double step_width = 0.0;       // Lateral distance between left and right foot centres. [m] [>= 0]
-  double double_support = 0.0;   // Fraction of a step with both feet down (each of the two periods
-                                 // of a cycle). [0, 0.5)
+  double shoulder_width = 0.0;       // [m] [> 0]
+  double hip_width = 0.0;            // [m] [> 0]
+  double speed = 0.0;                // Preferred forward speed v. [m/s] [> 0]
+  double step_length = 0.0;  // Normal step length s (one foot's landing to the other's). [m] [> 0]
+  double step_time = 0.0;    // Normal step time t_s = s / v. [s] [> 0]
+  double step_width = 0.0;   // Lateral distance between left and right foot centres. [m] [>= 0]
+  double double_support = 0.0;  // Fraction of a step with both feet down (each of the two periods
+                                // of a cycle). [0, 0.5)
 
   double cadence_steps_per_min() const { return 60.0 / step_time; }
   // Half the shoulder width: the body's side from its centre line. [m]

@@ -1,5 +1,6 @@
-// Broken invariants (programming errors, not bad input) go through TAUWALK_ASSERT. The default handler
-// aborts; an embedding application can install its own (log and break, throw in tests, ...).
+// Broken invariants (programming errors, not bad input) go through TAUWALK_ASSERT. The default
+// handler aborts; an embedding application can install its own (log and break, throw in tests,
+// ...).
 #pragma once
 
 namespace tauwalk {
@@ -13,9 +14,9 @@ AssertHandler SetAssertHandler(AssertHandler handler);
 
 }  // namespace tauwalk
 
-#define TAUWALK_ASSERT(condition)                                 \
-  do {                                                            \
-    if (!(condition)) {                                           \
-      ::tauwalk::AssertFailed(#condition, __FILE__, __LINE__);    \
-    }                                                             \
+#define TAUWALK_ASSERT(condition)                              \
+  do {                                                         \
+    if (!(condition)) {                                        \
+      ::tauwalk::AssertFailed(#condition, __FILE__, __LINE__); \
+    }                                                          \
   } while (false)

@@ -1,5 +1,5 @@
-// Typed ids: an ObstacleId cannot be passed where an ActorId is expected. An id is an index into the
-// owning container (World, Simulation); default-constructed ids are invalid.
+// Typed ids: an ObstacleId cannot be passed where an ActorId is expected. An id is an index into
+// the owning container (World, Simulation); default-constructed ids are invalid.
 #pragma once
 
 #include <cstdint>

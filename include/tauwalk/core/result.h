@@ -36,7 +36,7 @@ class [[nodiscard]] Result {
  public:
   Result(T value) : state_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
   Result(Error error) : state_(std::vector<Error>{std::move(error)}) {}  // NOLINT
-  Result(std::vector<Error> errors) : state_(std::move(errors)) {         // NOLINT
+  Result(std::vector<Error> errors) : state_(std::move(errors)) {        // NOLINT
     TAUWALK_ASSERT(!std::get<std::vector<Error>>(state_).empty());
   }
 
@@ -71,7 +71,7 @@ class [[nodiscard]] Result {
 class [[nodiscard]] Status {
  public:
   Status() = default;
-  Status(Error error) : errors_{std::move(error)} {}                // NOLINT
+  Status(Error error) : errors_{std::move(error)} {}                 // NOLINT
   Status(std::vector<Error> errors) : errors_(std::move(errors)) {}  // NOLINT
   bool ok() const { return errors_.empty(); }
   explicit operator bool() const { return ok(); }

@@ -1,8 +1,8 @@
 // Footstep timing before an obstacle (Gillies & Dodgson section 3). Forward speed is constant, so
-// timing a step by t_s = tau2 - tau1 sets where the foot lands; the planner chooses the lengths of the
-// coming steps so that the lead foot passes over the obstacle 80 % of the way through its swing and the
-// trail foot 35 %, changing only the last two steps before the crossing, each within 0.6-1.4 of its
-// normal length, and never landing a foot on an obstacle.
+// timing a step by t_s = tau2 - tau1 sets where the foot lands; the planner chooses the lengths of
+// the coming steps so that the lead foot passes over the obstacle 80 % of the way through its swing
+// and the trail foot 35 %, changing only the last two steps before the crossing, each within
+// 0.6-1.4 of its normal length, and never landing a foot on an obstacle.
 //
 // Everything here is one-dimensional, along the walking direction, in metres from the foot that has
 // just landed (footfall 0). Footfall n > 0 is the n-th coming one; footfalls alternate feet, so the
@@ -17,8 +17,8 @@
 
 namespace tauwalk::gait {
 
-// Where an obstacle lies across the corridor the feet walk: from `near` to `far` ahead of footfall 0.
-// The crossing fractions refer to the middle of the chord that each foot's own line cuts through
+// Where an obstacle lies across the corridor the feet walk: from `near` to `far` ahead of footfall
+// 0. The crossing fractions refer to the middle of the chord that each foot's own line cuts through
 // it, which differs between the feet for an obstacle lying at an angle across the path: middle[0]
 // for the foot that landed footfall 0 (and lands every even footfall), middle[1] for the other. [m]
 struct Hurdle {
@@ -29,11 +29,12 @@ struct Hurdle {
 };
 
 struct PlannerContext {
-  double normal_step = 0.0;         // Normal step length. [m] [> 0]
+  double normal_step = 0.0;           // Normal step length. [m] [> 0]
   double previous_steps[2] = {0, 0};  // Lengths of the steps that landed footfalls 0 and -1. [m]
-  double heel = 0.0;                // Foot centre to heel. [m]
-  double toe = 0.0;                 // Foot centre to toe tip. [m]
-  std::span<const Hurdle> keep_out;  // Every low obstacle in the corridor ahead; no foot lands on one.
+  double heel = 0.0;                  // Foot centre to heel. [m]
+  double toe = 0.0;                   // Foot centre to toe tip. [m]
+  std::span<const Hurdle>
+      keep_out;  // Every low obstacle in the corridor ahead; no foot lands on one.
 };
 
 inline constexpr int kMaxPlannedSteps = 8;
@@ -41,17 +42,17 @@ inline constexpr int kMaxPlannedSteps = 8;
 // The coming steps that carry both feet over one hurdle.
 struct CrossingPlan {
   bool feasible = false;
-  int lead_landing = 0;        // The footfall at which the lead foot lands beyond the hurdle.
-  int step_count = 0;          // Planned steps: footfalls 1 .. step_count.
+  int lead_landing = 0;  // The footfall at which the lead foot lands beyond the hurdle.
+  int step_count = 0;    // Planned steps: footfalls 1 .. step_count.
   std::array<double, kMaxPlannedSteps> steps{};  // Their lengths. [m]
-  double lead_fraction = 0.0;  // The fractions the plan achieves.
+  double lead_fraction = 0.0;                    // The fractions the plan achieves.
   double trail_fraction = 0.0;
-  double cost = 0.0;           // Sum of squared relative departures from the normal step.
+  double cost = 0.0;  // Sum of squared relative departures from the normal step.
 };
 
 // Plans the crossing of `hurdle` with the lead foot landing at footfall `lead_landing` (1-4 for a
-// crossing still to come; 0 or -1 when the lead foot has landed or is landing now and only the trail
-// is left). The fractions are met exactly when any placement allows it; otherwise the nearest
+// crossing still to come; 0 or -1 when the lead foot has landed or is landing now and only the
+// trail is left). The fractions are met exactly when any placement allows it; otherwise the nearest
 // fractions that keep both feet clear are used (within the tolerance first, then wider).
 CrossingPlan PlanCrossing(const PlannerContext& context, const Hurdle& hurdle, int lead_landing,
                           const GaitConfig& config);

@@ -11,9 +11,9 @@
 
 namespace tauwalk::gait {
 
-// Height of the sole's lowest point at fraction `s` of the swing by distance [0, 1]. Zero at lift-off
-// and landing; rises smoothly (C1) to `apex_m` at `hold_begin`, holds it to `hold_end`, and falls
-// smoothly to zero. [m]
+// Height of the sole's lowest point at fraction `s` of the swing by distance [0, 1]. Zero at
+// lift-off and landing; rises smoothly (C1) to `apex_m` at `hold_begin`, holds it to `hold_end`,
+// and falls smoothly to zero. [m]
 double SoleHeightAt(const sim::Footstep& step, double s);
 
 // The fraction of the swing by distance where the foot centre passes over `obstacle`: the middle of

@@ -9,10 +9,10 @@
 //   d/s  = tau / t_s              distance in steps
 // and the lateral position scaled by eye height, x'/g' = x / e.
 //
-// Occlusion is not modelled: an obstacle within the field of view and range is perceived even when a
-// taller one stands in front of it. The eye is above most of the clutter met on foot, and a walker
-// passing a letter box sees what lies beyond it before reaching it, so the cost is at most a decision
-// made a little earlier than a person would make it.
+// Occlusion is not modelled: an obstacle within the field of view and range is perceived even when
+// a taller one stands in front of it. The eye is above most of the clutter met on foot, and a
+// walker passing a letter box sees what lies beyond it before reaching it, so the cost is at most a
+// decision made a little earlier than a person would make it.
 #pragma once
 
 #include <optional>
@@ -36,7 +36,8 @@ struct Eye {
   Vec2 heading{1.0, 0.0};        // Unit direction of travel; the image plane faces it.
 };
 
-// The image of a point at depth z ahead: h' of a point at height `top` and g' of the ground below it.
+// The image of a point at depth z ahead: h' of a point at height `top` and g' of the ground below
+// it.
 struct Image {
   double h = 0.0;  // h' = (e - top) / z
   double g = 0.0;  // g' = e / z
@@ -46,8 +47,9 @@ std::optional<Image> Project(const Eye& eye, const Vec2& point, double top);
 
 // tau = h'/(dh'/dt) from the images of one point at two updates `dt` apart. The rate is the
 // difference quotient, paired with the earlier image: tau = dt * h'(t-dt) / (h'(t) - h'(t-dt)). For
-// a constant approach this is exactly the current d / v (1/h' is linear in time), where pairing with
-// the current image would overestimate tau by dt. Nothing (no contact) when the image is not growing.
+// a constant approach this is exactly the current d / v (1/h' is linear in time), where pairing
+// with the current image would overestimate tau by dt. Nothing (no contact) when the image is not
+// growing.
 std::optional<double> TauFromImages(double image_before, double image_now, double dt);
 
 // What one obstacle looks like to the actor at one update.
@@ -58,12 +60,12 @@ struct Percept {
   // The near edge: the first point of the obstacle on the walking line (in the corridor), or, when
   // the obstacle lies beside the corridor, its point nearest to the walking line.
   Image near;
-  double near_h_rate = 0.0;              // dh'/dt of the near edge. [1/s]
-  std::optional<double> tau_s;           // tau of the near edge; nothing = no contact. [s]
-  std::optional<double> tau_far_s;       // tau of the far edge (where the corridor leaves it). [s]
-  double height_over_eye = 0.0;          // H/e
-  double lateral_min_over_eye = 0.0;     // Leftmost/rightmost footprint offsets from the walking
-  double lateral_max_over_eye = 0.0;     // line (left positive), over e.
+  double near_h_rate = 0.0;           // dh'/dt of the near edge. [1/s]
+  std::optional<double> tau_s;        // tau of the near edge; nothing = no contact. [s]
+  std::optional<double> tau_far_s;    // tau of the far edge (where the corridor leaves it). [s]
+  double height_over_eye = 0.0;       // H/e
+  double lateral_min_over_eye = 0.0;  // Leftmost/rightmost footprint offsets from the walking
+  double lateral_max_over_eye = 0.0;  // line (left positive), over e.
 
   // d/s = tau / t_s: the distance in steps of normal step time t_s. Nothing without contact.
   std::optional<double> distance_in_steps(double step_time_s) const;

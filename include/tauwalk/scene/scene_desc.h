@@ -1,5 +1,5 @@
-// Authoring data: a scene as the user wrote it (tauwalk.scene/1, DESIGN.md). Plain editable structs;
-// the runtime World is built from them once.
+// Authoring data: a scene as the user wrote it (tauwalk.scene/1, DESIGN.md). Plain editable
+// structs; the runtime World is built from them once.
 #pragma once
 
 #include <optional>
@@ -13,15 +13,15 @@ namespace tauwalk::scene {
 enum class Shape { kBox, kCylinder };
 
 struct ObstacleDesc {
-  std::string id;                // Unique among obstacles. [non-empty]
+  std::string id;  // Unique among obstacles. [non-empty]
   Shape shape = Shape::kBox;
-  Vec2 center = Vec2::Zero();    // Footprint centre. [m] [world, (x, z)]
-  Vec2 size = Vec2::Zero();      // Box footprint (x extent, z extent) before yaw. [m] [> 0] (boxes)
-  double radius = 0.0;           // Cylinder radius. [m] [> 0] (cylinders)
-  double height = 0.0;           // Top above the ground. [m] [> 0]
-  double yaw_deg = 0.0;          // Rotation about +Y. [deg] (boxes; ignored for cylinders)
-  // Whether a route planner knows the obstacle in advance. Unset: true when both footprint extents are
-  // at least 1 m (buildings, cars), false otherwise (lamp posts, cans), as the paper has it.
+  Vec2 center = Vec2::Zero();  // Footprint centre. [m] [world, (x, z)]
+  Vec2 size = Vec2::Zero();    // Box footprint (x extent, z extent) before yaw. [m] [> 0] (boxes)
+  double radius = 0.0;         // Cylinder radius. [m] [> 0] (cylinders)
+  double height = 0.0;         // Top above the ground. [m] [> 0]
+  double yaw_deg = 0.0;        // Rotation about +Y. [deg] (boxes; ignored for cylinders)
+  // Whether a route planner knows the obstacle in advance. Unset: true when both footprint extents
+  // are at least 1 m (buildings, cars), false otherwise (lamp posts, cans), as the paper has it.
   std::optional<bool> planned;
 };
 
@@ -37,14 +37,14 @@ struct BodyOverrides {
 };
 
 struct ActorDesc {
-  std::string id;                   // Unique among actors. [non-empty]
-  Vec2 start = Vec2::Zero();        // [m] [world]
-  Vec2 goal = Vec2::Zero();         // [m] [world]
-  double height = 1.75;             // Standing height. [m] [0.5, 2.5]
-  double speed = 1.35;              // Preferred walking speed. [m/s] [0.3, 2.5]
-  std::vector<Vec2> waypoints;      // Visited in order before the goal. [m] [world]
-  std::optional<Vec2> facing;       // Initial facing; unset: toward the first waypoint or the goal.
-  double start_time = 0.0;          // When the actor starts walking. [s] [>= 0]
+  std::string id;               // Unique among actors. [non-empty]
+  Vec2 start = Vec2::Zero();    // [m] [world]
+  Vec2 goal = Vec2::Zero();     // [m] [world]
+  double height = 1.75;         // Standing height. [m] [0.5, 2.5]
+  double speed = 1.35;          // Preferred walking speed. [m/s] [0.3, 2.5]
+  std::vector<Vec2> waypoints;  // Visited in order before the goal. [m] [world]
+  std::optional<Vec2> facing;   // Initial facing; unset: toward the first waypoint or the goal.
+  double start_time = 0.0;      // When the actor starts walking. [s] [>= 0]
   BodyOverrides body;
 };
 

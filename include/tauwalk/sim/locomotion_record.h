@@ -21,34 +21,36 @@ inline const char* FootName(Foot f) { return f == Foot::kLeft ? "left" : "right"
 // midpoint of the ankle and the ball of the foot, DESIGN.md).
 struct Footstep {
   Foot foot = Foot::kLeft;
-  double lift_s = 0.0;         // Toe-off. [s]
-  double land_s = 0.0;         // Heel strike. [s]
-  Vec2 from = Vec2::Zero();    // [m] [world]
-  Vec2 to = Vec2::Zero();      // [m] [world]
-  double from_yaw = 0.0;       // Foot heading at lift-off. [rad]
-  double to_yaw = 0.0;         // Foot heading at landing. [rad]
-  // Height of the sole's lowest point at the top of the swing: the minimum toe clearance of a normal
-  // swing, the obstacle height plus clearance of a crossing swing. [m]
+  double lift_s = 0.0;       // Toe-off. [s]
+  double land_s = 0.0;       // Heel strike. [s]
+  Vec2 from = Vec2::Zero();  // [m] [world]
+  Vec2 to = Vec2::Zero();    // [m] [world]
+  double from_yaw = 0.0;     // Foot heading at lift-off. [rad]
+  double to_yaw = 0.0;       // Foot heading at landing. [rad]
+  // Height of the sole's lowest point at the top of the swing: the minimum toe clearance of a
+  // normal swing, the obstacle height plus clearance of a crossing swing. [m]
   double apex_m = 0.0;
   // The part of the swing (fractions of its length, by distance) over which the foot holds apex_m;
-  // outside it the foot rises from and falls back to the ground. A normal swing peaks at mid-swing
-  // (hold_begin == hold_end == 0.5).
+  // outside it the foot rises from and falls back to the ground. A normal swing holds its minimum
+  // toe clearance through mid swing (0.3 to 0.7).
   double hold_begin = 0.5;
   double hold_end = 0.5;
-  bool crossing = false;       // Raised to pass over an obstacle.
+  bool crossing = false;  // Raised to pass over an obstacle.
 };
 
 // The pelvis' ground projection at a footfall. Between two keys the root moves at the first key's
 // speed while its heading turns at a constant rate, i.e. along a circular arc (or a straight line).
 struct RootKey {
-  double t = 0.0;            // [s]
+  double t = 0.0;                // [s]
   Vec2 position = Vec2::Zero();  // [m] [world]
-  double yaw = 0.0;          // Heading. [rad]
-  double speed = 0.0;        // Speed until the next key. [m/s]
+  double yaw = 0.0;              // Heading. [rad]
+  double speed = 0.0;            // Speed until the next key. [m/s]
 };
 
 enum class Action : std::uint8_t { kStepOver, kWalkAround };
-inline const char* ActionName(Action a) { return a == Action::kStepOver ? "step_over" : "walk_around"; }
+inline const char* ActionName(Action a) {
+  return a == Action::kStepOver ? "step_over" : "walk_around";
+}
 
 // An affordance decision, with the perceived quantities it was made from.
 struct Decision {
@@ -59,18 +61,18 @@ struct Decision {
   double height_over_leg = 0.0;  // H/L = (H/e)(e/L).
   double depth_over_step = 0.0;  // Depth along the walking direction in normal step lengths.
   Action action = Action::kWalkAround;
-  std::string reason;            // Why, in words: "0.13 L < 0.40 L and 0.10 steps deep".
+  std::string reason;  // Why, in words: "0.13 L < 0.40 L and 0.10 steps deep".
 };
 
 // An obstacle stepped over: which swings crossed it and how.
 struct Crossing {
   ObstacleId obstacle;
   Foot lead = Foot::kLeft;
-  int lead_step = -1;              // Index into footsteps.
-  int trail_step = -1;             // Index into footsteps.
-  double lead_fraction = 0.0;      // Where along the lead swing (by distance) the foot is over it.
+  int lead_step = -1;          // Index into footsteps.
+  int trail_step = -1;         // Index into footsteps.
+  double lead_fraction = 0.0;  // Where along the lead swing (by distance) the foot is over it.
   double trail_fraction = 0.0;
-  double lead_clearance_m = 0.0;   // Lowest point of the foot above the obstacle top while over it.
+  double lead_clearance_m = 0.0;  // Lowest point of the foot above the obstacle top while over it.
   double trail_clearance_m = 0.0;
 };
 
@@ -83,22 +85,22 @@ struct ActorRecord {
   body::Body body;
   Vec2 goal = Vec2::Zero();
   double start_time_s = 0.0;
-  Vec2 stance_left = Vec2::Zero();   // Where the feet stand before the first swing. [m] [world]
+  Vec2 stance_left = Vec2::Zero();  // Where the feet stand before the first swing. [m] [world]
   Vec2 stance_right = Vec2::Zero();
-  double stance_yaw = 0.0;           // [rad]
-  std::vector<Footstep> footsteps;   // In landing order, alternating feet.
-  std::vector<RootKey> root;         // First key at start_time_s, last at the final stop.
+  double stance_yaw = 0.0;          // [rad]
+  std::vector<Footstep> footsteps;  // In landing order, alternating feet.
+  std::vector<RootKey> root;        // First key at start_time_s, last at the final stop.
   std::vector<Decision> decisions;
   std::vector<Crossing> crossings;
   bool reached_goal = false;
   EndReason end_reason = EndReason::kTimeLimit;
-  double time_s = 0.0;               // When the actor stopped. [s]
+  double time_s = 0.0;  // When the actor stopped. [s]
 };
 
 struct RunRecord {
   std::string scene_name;
-  double dt_s = 0.0;                 // Fixed simulation step. [s]
-  std::vector<ActorRecord> actors;   // In scene order.
+  double dt_s = 0.0;                // Fixed simulation step. [s]
+  std::vector<ActorRecord> actors;  // In scene order.
 };
 
 // The root's ground position and heading at time t (clamped to the record's span).

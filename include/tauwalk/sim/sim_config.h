@@ -9,7 +9,7 @@
 namespace tauwalk::sim {
 
 struct SimConfig {
-  double dt_s = 1.0 / 60.0;   // Fixed step; also the perception update interval. [s] (0, 0.1]
+  double dt_s = 1.0 / 60.0;  // Fixed step; also the perception update interval. [s] (0, 0.1]
   // Give up after this long. 0: 30 s plus three times the straight-line walking time. [s] [>= 0]
   double max_time_s = 0.0;
   perception::PerceptionConfig perception;

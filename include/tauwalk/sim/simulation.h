@@ -10,8 +10,8 @@
 namespace tauwalk::sim {
 
 // Runs every actor of `scene` (already validated, and `world` built from it) until each has reached
-// its goal, is blocked, or the time limit passes. Deterministic: the same inputs give the same record.
-// Fails only on a configuration or body that cannot be simulated (named in the error).
+// its goal, is blocked, or the time limit passes. Deterministic: the same inputs give the same
+// record. Fails only on a configuration or body that cannot be simulated (named in the error).
 Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
                            const SimConfig& config = {});
 

@@ -1,6 +1,6 @@
 // Walking around: local detours around obstacles that do not afford stepping over (the paper's
-// section 4; Hackney & Cinelli 2013 for the lateral margin). This layer is reactive and separate from
-// route planning around large, known obstacles.
+// section 4; Hackney & Cinelli 2013 for the lateral margin). This layer is reactive and separate
+// from route planning around large, known obstacles.
 #pragma once
 
 #include <span>
@@ -32,20 +32,20 @@ struct SteeringConfig {
 double RequiredClearance(const world::Obstacle& obstacle, const body::Body& body,
                          const SteeringConfig& config);
 
-// True when walking from `position` along the unit `direction` for `look_ahead_m` keeps the required
-// clearance from every obstacle in `avoid` (or, for one already closer than that, does not get
-// closer to it).
-bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid,
-                 const Vec2& position, const Vec2& direction, double look_ahead_m,
-                 const body::Body& body, const SteeringConfig& config);
+// True when walking from `position` along the unit `direction` for `look_ahead_m` keeps the
+// required clearance from every obstacle in `avoid` (or, for one already closer than that, does not
+// get closer to it).
+bool PathIsClear(const world::World& world, std::span<const ObstacleId> avoid, const Vec2& position,
+                 const Vec2& direction, double look_ahead_m, const body::Body& body,
+                 const SteeringConfig& config);
 
 // Picks the heading for the coming step: the direction closest to `target_direction` whose path is
 // clear (PathIsClear), preferring one reachable within max_turn_per_step_deg of `current_heading`,
 // so that a turn never sweeps across what is avoided; otherwise it turns toward the nearest clear
-// direction by at most that much. Ties go to the left (a positive yaw). `side`, if given, is the side
-// of a detour under way (+1 left, -1 right, 0 none): that side is tried first, and a new detour's
-// side is written back. `clear`, if given, says whether any direction within max_deviation_deg was
-// clear; when none is, the current heading is kept.
+// direction by at most that much. Ties go to the left (a positive yaw). `side`, if given, is the
+// side of a detour under way (+1 left, -1 right, 0 none): that side is tried first, and a new
+// detour's side is written back. `clear`, if given, says whether any direction within
+// max_deviation_deg was clear; when none is, the current heading is kept.
 Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
                    const Vec2& position, const Vec2& current_heading, const Vec2& target_direction,
                    double look_ahead_m, const body::Body& body, const SteeringConfig& config,

@@ -22,14 +22,14 @@ struct Interval {
 // Fields marked (boxes) or (cylinders) are 0 for the other shape.
 struct Obstacle {
   ObstacleId id;
-  std::string name;                   // The scene's id string.
+  std::string name;  // The scene's id string.
   scene::Shape shape = scene::Shape::kBox;
-  Vec2 center = Vec2::Zero();         // [m] [world]
-  Vec2 half_extents = Vec2::Zero();   // Box half sizes in its own frame. [m] (boxes)
-  double radius = 0.0;                // [m] (cylinders)
-  double height = 0.0;                // Top above the ground. [m]
-  double yaw = 0.0;                   // [rad] (boxes)
-  bool planned = false;               // Known to the route planner in advance.
+  Vec2 center = Vec2::Zero();        // [m] [world]
+  Vec2 half_extents = Vec2::Zero();  // Box half sizes in its own frame. [m] (boxes)
+  double radius = 0.0;               // [m] (cylinders)
+  double height = 0.0;               // Top above the ground. [m]
+  double yaw = 0.0;                  // [rad] (boxes)
+  bool planned = false;              // Known to the route planner in advance.
 
   // Into the obstacle's frame (box axes), relative to its centre.
   Vec2 ToLocal(const Vec2& world_point) const { return RotateByYaw(world_point - center, -yaw); }

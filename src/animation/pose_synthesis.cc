@@ -1,0 +1,548 @@
+#include "tauwalk/animation/pose_synthesis.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "tauwalk/core/assert.h"
+#include "tauwalk/core/easing.h"
+#include "tauwalk/gait/swing.h"
+
+namespace tauwalk::animation {
+namespace {
+
+using Eigen::AngleAxisd;
+using Eigen::Matrix3d;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Legs never straighten past this fraction of their length: no hyperextension, and the knee keeps
+// a direction to bend in, so it cannot pop from one side to the other.
+constexpr double kMaxReach = 0.998;
+// The pelvis gives way smoothly: its allowed height is min-filtered, then averaged, over this
+// window, which keeps it below the allowed height everywhere. [s]
+constexpr double kGiveWayWindowS = 0.16;
+// The swinging foot's forward speed at toe-off, over the body's.
+constexpr double kToeOffSpeedOfBody = 0.6;
+// Fraction of the swing time by which the toes, bent at toe-off, are straight again.
+constexpr double kToeStraightenBy = 0.06;
+// Fraction of the swing time the foot spends lifting its toes before it travels.
+constexpr double kTravelDelay = 0.04;
+// Reference height for the amplitudes in PoseConfig. [m]
+constexpr double kReferenceHeightM = 1.75;
+// Timing of the foot roll, in normal step times: foot flat after heel strike (~8-10 % of the
+// cycle), heel rise before toe-off (heel-off at ~35-40 % of the cycle, toe-off at ~60 %).
+constexpr double kFootFlatSteps = 0.18;
+constexpr double kHeelRiseSteps = 0.44;
+// The glance at an obstacle: people fixate it about two steps before crossing.
+constexpr double kGlanceLeadSteps = 2.0;
+constexpr double kGlanceRampS = 0.3;
+
+double Clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+// Progress of a swinging foot along its swing, by time fraction: the quintic with zero acceleration
+// at both ends, zero velocity at heel strike and, at toe-off, the velocity `start` (in swing
+// lengths per swing time) the rolling foot already has. start = 0 is the minimum-jerk profile.
+double SwingProgress(double x, double start) {
+  x = Clamp01(x);
+  return start * x +
+         x * x * x * ((10.0 - 6.0 * start) + x * ((-15.0 + 8.0 * start) + x * (6.0 - 3.0 * start)));
+}
+// The time fraction at which SwingProgress reaches `s`.
+double InverseSwingProgress(double s, double start) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (SwingProgress(mid, start) < s ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+Vec3 Ground(const Vec2& p, double y = 0.0) { return {p.x(), y, p.y()}; }
+Vec2 Horizontal(const Vec3& p) { return {p.x(), p.z()}; }
+
+// The world rotation that turns the rest pose (facing +Z) to face ground heading `yaw` (yaw 0 =
+// +X).
+Quat FacingYaw(double yaw) { return Quat(AngleAxisd(yaw + 0.5 * kPi, Vec3::UnitY())); }
+// Rotation about the joint's own left-right axis: positive points the toes (or the face) down.
+Quat PitchDown(double angle) { return Quat(AngleAxisd(angle, Vec3::UnitX())); }
+
+// An orthonormal frame with its second axis along `bone` and its first as close to `hinge` as
+// possible: the legs bend about the hinge.
+Matrix3d Frame(const Vec3& hinge, const Vec3& bone) {
+  const Vec3 b = bone.normalized();
+  Vec3 h = hinge - hinge.dot(b) * b;
+  if (h.norm() < 1e-9) h = b.unitOrthogonal();
+  h.normalize();
+  Matrix3d m;
+  m.col(0) = h;
+  m.col(1) = b;
+  m.col(2) = h.cross(b);
+  return m;
+}
+
+// The foot in its rest frame, relative to the ankle joint (LeftFoot): the ball joint (ToeBase) and
+// the points of the sole that can touch the ground.
+struct FootModel {
+  Vec3 ball;       // ToeBase offset.
+  Vec3 heel_sole;  // Under the heel.
+  Vec3 ball_sole;  // Under the ball.
+  Vec3 toe_sole;   // Under the toe tip, relative to the ball joint (bends with the toes).
+};
+
+FootModel MakeFootModel(const Skeleton& skeleton, const body::Body& body, int ball) {
+  FootModel f;
+  const double ankle_height = body.ankle_height;
+  f.ball = skeleton.joints[ball].offset;
+  f.heel_sole = {0.0, -ankle_height, -body::kAnkleFromHeelRatio * body.foot_length};
+  f.ball_sole = {0.0, -ankle_height, f.ball.z()};
+  const double ball_height = ankle_height + f.ball.y();
+  f.toe_sole = {0.0, -ball_height, skeleton.joints[ball].end_site.z()};
+  return f;
+}
+
+struct FootPose {
+  Vec3 ankle = Vec3::Zero();
+  Quat rotation = Quat::Identity();  // World rotation of the foot.
+  double toe_bend = 0.0;             // ToeBase rotation about its left-right axis. [rad]
+  double yaw = 0.0;                  // Ground heading of the foot. [rad]
+};
+
+double LowestSole(const FootModel& f, const Quat& r, double toe_bend) {
+  const Vec3 toe = f.ball + PitchDown(toe_bend) * f.toe_sole;
+  return std::min({(r * f.heel_sole).y(), (r * f.ball_sole).y(), (r * toe).y()});
+}
+
+// The foot centre (midpoint of ankle and ball, on the ground) of a pose.
+Vec2 CentreOf(const FootModel& f, const FootPose& p) {
+  return Horizontal(p.ankle + 0.5 * (p.rotation * f.ball));
+}
+
+// A foot whose centre is at `centre` and whose lowest sole point is `sole_height` above the ground.
+FootPose PlaceFoot(const FootModel& f, const Vec2& centre, double yaw, double pitch,
+                   double toe_bend, double sole_height) {
+  FootPose p;
+  p.yaw = yaw;
+  p.rotation = FacingYaw(yaw) * PitchDown(pitch);
+  p.toe_bend = toe_bend;
+  const Vec3 half_ball = 0.5 * (p.rotation * f.ball);
+  p.ankle =
+      Ground(centre - Horizontal(half_ball), sole_height - LowestSole(f, p.rotation, toe_bend));
+  return p;
+}
+
+// A foot pitched about a point of its sole that stays where it touches the ground.
+FootPose RollAbout(const FootPose& flat, const Vec3& sole_point, double pitch, double toe_bend) {
+  FootPose p = flat;
+  const Vec3 contact = flat.ankle + flat.rotation * sole_point;
+  p.rotation = FacingYaw(flat.yaw) * PitchDown(pitch);
+  p.toe_bend = toe_bend;
+  p.ankle = contact - p.rotation * sole_point;
+  return p;
+}
+
+// One foot's timeline: stances (planted) and swings (footsteps), alternating.
+struct Stance {
+  double from_s = -kInfinity;  // Heel strike (or -inf: standing from the start).
+  double to_s = kInfinity;     // Toe-off (or +inf: standing at the end).
+  Vec2 centre = Vec2::Zero();
+  double yaw = 0.0;
+};
+
+class FootTrack {
+ public:
+  FootTrack(const sim::ActorRecord& actor, sim::Foot foot, const FootModel& model,
+            const PoseConfig& config)
+      : actor_(actor), model_(model), config_(config) {
+    Stance first;
+    first.centre = foot == sim::Foot::kLeft ? actor.stance_left : actor.stance_right;
+    first.yaw = actor.stance_yaw;
+    stances_.push_back(first);
+    for (std::size_t i = 0; i < actor.footsteps.size(); ++i) {
+      const sim::Footstep& s = actor.footsteps[i];
+      if (s.foot != foot) continue;
+      stances_.back().to_s = s.lift_s;
+      swings_.push_back(i);
+      Stance next;
+      next.from_s = s.land_s;
+      next.centre = s.to;
+      next.yaw = s.to_yaw;
+      stances_.push_back(next);
+    }
+  }
+
+  FootPose At(double t) const {
+    // Stance k spans [stances_[k].from_s, stances_[k].to_s]; swing k lies between stance k and k+1.
+    for (std::size_t k = 0; k < stances_.size(); ++k) {
+      if (t <= stances_[k].to_s) {
+        if (t >= stances_[k].from_s || k == 0) return StanceAt(stances_[k], t);
+        return SwingAt(k - 1, t);
+      }
+    }
+    return StanceAt(stances_.back(), t);
+  }
+
+ private:
+  double StepTime() const { return actor_.body.step_time; }
+
+  FootPose StanceAt(const Stance& s, double t) const {
+    const FootPose flat = PlaceFoot(model_, s.centre, s.yaw, 0.0, 0.0, 0.0);
+    const double duration = s.to_s - s.from_s;
+    const double foot_flat = std::min(kFootFlatSteps * StepTime(), 0.3 * duration);
+    const double heel_rise = std::min(kHeelRiseSteps * StepTime(), 0.5 * duration);
+    const double strike = DegToRad(config_.heel_strike_pitch_deg);
+    const double toe_off = DegToRad(config_.toe_off_pitch_deg);
+    if (std::isfinite(s.from_s) && t < s.from_s + foot_flat) {
+      // Heel rocker: toe up at heel strike, lowering about the heel to foot flat.
+      const double pitch = -strike * (1.0 - SmoothStep((t - s.from_s) / foot_flat));
+      return RollAbout(flat, model_.heel_sole, pitch, 0.0);
+    }
+    if (std::isfinite(s.to_s) && t > s.to_s - heel_rise) {
+      // Heel rise to toe-off about the ball joint, which stays put (no skate), the toes bending
+      // there and staying flat on the ground.
+      const double x = (t - (s.to_s - heel_rise)) / heel_rise;
+      const double pitch = toe_off * x * x;
+      return RollAbout(flat, model_.ball, pitch, -pitch);
+    }
+    return flat;
+  }
+
+  FootPose SwingAt(std::size_t swing, double t) const {
+    const sim::Footstep& step = actor_.footsteps[swings_[swing]];
+    const Stance& before = stances_[swing];
+    const Stance& after = stances_[swing + 1];
+    const double duration = std::max(step.land_s - step.lift_s, 1e-6);
+    const double u = Clamp01((t - step.lift_s) / duration);  // time fraction
+    // At toe-off the foot already moves forward at about walking speed: it leaves the ground
+    // rolling, and a foot that lingered behind would leave the leg too short to reach it.
+    const double length = std::max((step.to - step.from).norm(), 1e-6);
+    const double start =
+        std::clamp(kToeOffSpeedOfBody * actor_.body.speed * duration / length, 0.0, 1.0);
+    // The foot starts to travel only once the toes are off the ground.
+    const double s = SwingProgress((u - kTravelDelay) / (1.0 - kTravelDelay), start);
+    const double strike = DegToRad(config_.heel_strike_pitch_deg);
+    const double toe_off = DegToRad(config_.toe_off_pitch_deg);
+    // The foot's pitch through the swing, by time: it keeps rotating toes-down just after toe-off
+    // (the heel rises as the knee flexes), levels out by mid swing with the toes a little down
+    // where the toe passes closest to the ground, and turns its toes up in time for the heel
+    // strike. Over an obstacle it is carried level while over it.
+    double level_by = 0.45;
+    double toes_up_from = 0.45;
+    double mid = DegToRad(config_.mid_swing_pitch_deg);
+    if (step.crossing) {
+      mid = 0.0;
+      level_by =
+          std::min(level_by, kTravelDelay + (1.0 - kTravelDelay) *
+                                                InverseSwingProgress(step.hold_begin, start));
+      toes_up_from =
+          std::max(toes_up_from, kTravelDelay + (1.0 - kTravelDelay) *
+                                                    InverseSwingProgress(step.hold_end, start));
+    }
+    const double toes_up_by = toes_up_from + 0.6 * (1.0 - toes_up_from);
+    const double peak_at = 0.35 * level_by;
+    const double peak = toe_off + DegToRad(config_.early_swing_extra_pitch_deg);
+    double pitch = -strike;
+    if (u < peak_at) {
+      pitch = toe_off + (peak - toe_off) * SmoothStep(u / peak_at);
+    } else if (u < level_by) {
+      pitch = peak + (mid - peak) * SmoothStep((u - peak_at) / (level_by - peak_at));
+    } else if (u < toes_up_from) {
+      pitch = mid;
+    } else if (u < toes_up_by) {
+      pitch = mid + (-strike - mid) * SmoothStep((u - toes_up_from) / (toes_up_by - toes_up_from));
+    }
+    // The toes leave the ground straightening at once, so the ball is lifted clear before the foot
+    // travels: nothing drags.
+    const double toe_bend = -toe_off * (1.0 - SmoothStep(u / kToeStraightenBy));
+    // Where the foot centre is at toe-off and at heel strike, given the roll: blended in so that
+    // the swing starts and ends exactly on the stance poses.
+    const FootPose lift_pose = StanceAt(before, step.lift_s);
+    const FootPose land_pose = StanceAt(after, step.land_s);
+    const Vec2 lift_offset = CentreOf(model_, lift_pose) - step.from;
+    const Vec2 land_offset = CentreOf(model_, land_pose) - step.to;
+    const Vec2 centre = step.from + s * (step.to - step.from) +
+                        (1.0 - SmoothStep(u / 0.35)) * lift_offset +
+                        SmoothStep((u - 0.65) / 0.35) * land_offset;
+    const double yaw = step.from_yaw + s * WrapAngle(step.to_yaw - step.from_yaw);
+    return PlaceFoot(model_, centre, yaw, pitch, toe_bend, gait::SoleHeightAt(step, s));
+  }
+
+  const sim::ActorRecord& actor_;
+  const FootModel& model_;
+  const PoseConfig& config_;
+  std::vector<Stance> stances_;
+  std::vector<std::size_t> swings_;
+};
+
+// The support pattern: between consecutive landings the pelvis bobs once (lowest at each heel
+// strike, in double support), sways toward the foot in stance and turns.
+struct SupportPhase {
+  double u = 0.0;       // Fraction of the step since the last landing. [0, 1]
+  double side = 0.0;    // +1 left foot in stance, -1 right.
+  double envelope = 0;  // 0 standing, 1 walking: ramps in over the first step, out over the last.
+  double left_forward = 0.0;  // +1 when the left leg is at its most forward, -1 most back.
+};
+
+class SupportTrack {
+ public:
+  explicit SupportTrack(const sim::ActorRecord& actor) {
+    if (actor.footsteps.empty()) return;
+    // The stance foot before the first landing is the one that did not step first.
+    landings_.push_back({actor.footsteps.front().lift_s, sim::Other(actor.footsteps.front().foot)});
+    for (const sim::Footstep& s : actor.footsteps) landings_.push_back({s.land_s, s.foot});
+    first_land_ = actor.footsteps.front().land_s;
+    last_land_ = actor.footsteps.back().land_s;
+    second_last_land_ = actor.footsteps.size() >= 2
+                            ? actor.footsteps[actor.footsteps.size() - 2].land_s
+                            : first_land_;
+  }
+
+  SupportPhase At(double t) const {
+    SupportPhase p;
+    if (landings_.size() < 2) return p;
+    if (t <= landings_.front().t || t >= last_land_) {
+      const bool start = t <= landings_.front().t;
+      const Landing& l = start ? landings_.front() : landings_.back();
+      p.side = l.foot == sim::Foot::kLeft ? 1.0 : -1.0;
+      return p;
+    }
+    const auto next = std::upper_bound(landings_.begin(), landings_.end(), t,
+                                       [](double time, const Landing& l) { return time < l.t; });
+    const Landing& a = *(next - 1);
+    const Landing& b = *next;
+    p.u = Clamp01((t - a.t) / std::max(b.t - a.t, 1e-6));
+    p.side = a.foot == sim::Foot::kLeft ? 1.0 : -1.0;
+    p.envelope = SmoothStep((t - landings_.front().t) / (first_land_ - landings_.front().t)) *
+                 (1.0 - SmoothStep((t - second_last_land_) / (last_land_ - second_last_land_)));
+    // The leg that has just landed is forward; by the next landing it is back.
+    p.left_forward = p.side * std::cos(kPi * p.u);
+    return p;
+  }
+
+ private:
+  struct Landing {
+    double t;
+    sim::Foot foot;
+  };
+  std::vector<Landing> landings_;
+  double first_land_ = 0.0;
+  double last_land_ = 0.0;
+  double second_last_land_ = 0.0;
+};
+
+struct Chain {
+  int up_leg, leg, foot, toe;
+  int shoulder, arm, fore_arm, hand;
+};
+
+Chain ChainOf(const Skeleton& s, const char* side) {
+  const std::string p = side;
+  return {s.Find(p + "UpLeg"),    s.Find(p + "Leg"), s.Find(p + "Foot"),    s.Find(p + "ToeBase"),
+          s.Find(p + "Shoulder"), s.Find(p + "Arm"), s.Find(p + "ForeArm"), s.Find(p + "Hand")};
+}
+
+// Head pitch (down) for looking at obstacles about to be crossed: from two steps before the lead
+// swing until it lifts. [rad]
+double GlancePitch(const sim::ActorRecord& actor, const world::World& world, double t,
+                   const Vec2& eye, double max_pitch) {
+  double pitch = 0.0;
+  for (const sim::Crossing& c : actor.crossings) {
+    if (c.lead_step < 0) continue;
+    const double lift = actor.footsteps[static_cast<std::size_t>(c.lead_step)].lift_s;
+    const double begin = lift - kGlanceLeadSteps * actor.body.step_time;
+    const double weight = SmoothStep((t - (begin - kGlanceRampS)) / kGlanceRampS) *
+                          (1.0 - SmoothStep((t - lift) / kGlanceRampS));
+    if (weight <= 0.0) continue;
+    const world::Obstacle& o = world.obstacle(c.obstacle);
+    const double distance = std::max(world::DistanceTo(o, eye), 0.3);
+    const double look = std::atan2(actor.body.eye_height - o.height, distance);
+    pitch = std::max(pitch, weight * std::min(look, max_pitch));
+  }
+  return pitch;
+}
+
+}  // namespace
+
+// The stance leg is nearly straight at mid stance (knee ~10-15 deg) with the pelvis at the top of
+// its bob; this mean puts it there.
+double WalkingHipHeight(const body::Body& body) { return 0.965 * body.leg_length; }
+
+Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
+                    const world::World& world, const PoseConfig& config) {
+  const body::Body& body = actor.body;
+  const int hips = skeleton.Find("Hips");
+  const int spine[3] = {skeleton.Find("Spine"), skeleton.Find("Spine1"), skeleton.Find("Spine2")};
+  const int neck = skeleton.Find("Neck");
+  const int head = skeleton.Find("Head");
+  const Chain left = ChainOf(skeleton, "Left");
+  const Chain right = ChainOf(skeleton, "Right");
+  TAUWALK_ASSERT(hips == 0 && neck >= 0 && head >= 0 && left.toe >= 0 && right.toe >= 0);
+
+  const FootModel left_model = MakeFootModel(skeleton, body, left.toe);
+  const FootModel right_model = MakeFootModel(skeleton, body, right.toe);
+  const FootTrack left_track(actor, sim::Foot::kLeft, left_model, config);
+  const FootTrack right_track(actor, sim::Foot::kRight, right_model, config);
+  const SupportTrack support(actor);
+
+  const double scale = body.height / kReferenceHeightM;
+  const double thigh = skeleton.joints[left.leg].offset.norm();
+  const double shank = skeleton.joints[left.foot].offset.norm();
+  const double reach = kMaxReach * (thigh + shank);
+
+  Clip clip;
+  clip.fps = config.fps;
+  const int frames = static_cast<int>(std::floor(actor.time_s * config.fps + 1e-9)) + 1;
+
+  // First pass: feet, pelvis in the ground plane and its bobbing height; and the highest the pelvis
+  // may be for both feet to stay within reach.
+  struct FrameState {
+    FootPose feet[2];
+    Vec2 pelvis = Vec2::Zero();
+    double heading = 0.0;
+    double twist = 0.0;
+    double bob_y = 0.0;
+    double allowed_y = 0.0;
+    SupportPhase phase;
+  };
+  std::vector<FrameState> states(static_cast<std::size_t>(frames));
+  for (int i = 0; i < frames; ++i) {
+    FrameState& f = states[static_cast<std::size_t>(i)];
+    const double t = i / config.fps;
+    f.feet[0] = left_track.At(t);
+    f.feet[1] = right_track.At(t);
+    const sim::RootKey root = sim::RootAt(actor, t);
+    f.phase = support.At(t);
+    f.heading = root.yaw;
+    const Vec2 left_of = LeftOf(YawToDirection(root.yaw));
+    const double sway =
+        config.pelvis_sway_m * scale * f.phase.envelope * f.phase.side * std::sin(kPi * f.phase.u);
+    f.pelvis = root.position + sway * left_of;
+    // Lowest at each heel strike (double support), highest at mid stance.
+    f.bob_y = WalkingHipHeight(body) -
+              config.pelvis_bob_m * scale *
+                  (f.phase.envelope > 0.0 ? std::cos(2.0 * kPi * f.phase.u) : 1.0);
+    // The leg that has just landed is forward: its side of the pelvis turns forward with it.
+    f.twist = -DegToRad(config.pelvis_twist_deg) * f.phase.envelope * f.phase.side *
+              std::cos(kPi * f.phase.u);
+    const Quat pelvis_rotation = Quat(AngleAxisd(f.heading + 0.5 * kPi + f.twist, Vec3::UnitY()));
+    f.allowed_y = kInfinity;
+    for (int side = 0; side < 2; ++side) {
+      const int up_leg = side == 0 ? left.up_leg : right.up_leg;
+      const Vec3 hip_offset = pelvis_rotation * skeleton.joints[up_leg].offset;
+      const Vec2 hip = f.pelvis + Horizontal(hip_offset);
+      const Vec3& ankle = f.feet[side].ankle;
+      const double horizontal = (hip - Horizontal(ankle)).norm();
+      const double vertical = std::sqrt(std::max(0.0, reach * reach - horizontal * horizontal));
+      f.allowed_y = std::min(f.allowed_y, ankle.y() + vertical - hip_offset.y());
+    }
+  }
+  // The pelvis gives way where a foot would be out of reach: a moving minimum then a moving average
+  // of the allowed height, which never exceeds it, so the feet stay on their footsteps.
+  const int half_window =
+      std::max(1, static_cast<int>(std::round(0.5 * kGiveWayWindowS * config.fps)));
+  std::vector<double> minimum(static_cast<std::size_t>(frames));
+  for (int i = 0; i < frames; ++i) {
+    double m = kInfinity;
+    for (int j = std::max(0, i - half_window); j <= std::min(frames - 1, i + half_window); ++j) {
+      m = std::min(m, states[static_cast<std::size_t>(j)].allowed_y);
+    }
+    minimum[static_cast<std::size_t>(i)] = m;
+  }
+
+  clip.frames.resize(static_cast<std::size_t>(frames));
+  const double arm_swing = DegToRad(config.arm_swing_deg) * body.speed / body::kReferenceSpeed;
+  const double elbow = DegToRad(config.elbow_flexion_deg);
+  for (int i = 0; i < frames; ++i) {
+    const FrameState& f = states[static_cast<std::size_t>(i)];
+    const double t = i / config.fps;
+    double average = 0.0;
+    int count = 0;
+    for (int j = std::max(0, i - half_window); j <= std::min(frames - 1, i + half_window); ++j) {
+      average += minimum[static_cast<std::size_t>(j)];
+      ++count;
+    }
+    const double pelvis_y = std::min(f.bob_y, average / count);
+
+    Pose& pose = clip.frames[static_cast<std::size_t>(i)];
+    pose.rotations.assign(skeleton.joints.size(), Quat::Identity());
+    pose.root_position = Ground(f.pelvis, pelvis_y);
+    const Quat pelvis_world = Quat(AngleAxisd(f.heading + 0.5 * kPi + f.twist, Vec3::UnitY()));
+    pose.rotations[static_cast<std::size_t>(hips)] = pelvis_world;
+
+    // Legs: two-bone IK, the knee bending toward where the foot points.
+    for (int side = 0; side < 2; ++side) {
+      const Chain& c = side == 0 ? left : right;
+      const FootPose& foot = f.feet[side];
+      const Vec3 hip = pose.root_position + pelvis_world * skeleton.joints[c.up_leg].offset;
+      const Vec3 to_ankle = foot.ankle - hip;
+      const double distance = to_ankle.norm();
+      const Vec3 down = to_ankle / distance;
+      const Vec2 foot_forward = YawToDirection(foot.yaw);
+      Vec3 forward = Ground(foot_forward);
+      forward -= forward.dot(down) * down;
+      if (forward.norm() < 1e-6) forward = pelvis_world * Vec3::UnitZ();
+      forward.normalize();
+      const double d = std::clamp(distance, std::abs(thigh - shank) + 1e-6, reach);
+      const double cos_hip =
+          std::clamp((thigh * thigh + d * d - shank * shank) / (2.0 * thigh * d), -1.0, 1.0);
+      const double hip_angle = std::acos(cos_hip);
+      const Vec3 knee = hip + thigh * (std::cos(hip_angle) * down + std::sin(hip_angle) * forward);
+      const Vec3 hinge = forward.cross(down);
+      const Matrix3d thigh_world = Frame(hinge, knee - hip) *
+                                   Frame(Vec3::UnitX(), skeleton.joints[c.leg].offset).transpose();
+      const Matrix3d shank_world = Frame(hinge, foot.ankle - knee) *
+                                   Frame(Vec3::UnitX(), skeleton.joints[c.foot].offset).transpose();
+      const Quat thigh_q = Quat(thigh_world).normalized();
+      const Quat shank_q = Quat(shank_world).normalized();
+      pose.rotations[static_cast<std::size_t>(c.up_leg)] =
+          (pelvis_world.conjugate() * thigh_q).normalized();
+      pose.rotations[static_cast<std::size_t>(c.leg)] =
+          (thigh_q.conjugate() * shank_q).normalized();
+      pose.rotations[static_cast<std::size_t>(c.foot)] =
+          (shank_q.conjugate() * foot.rotation).normalized();
+      pose.rotations[static_cast<std::size_t>(c.toe)] = PitchDown(foot.toe_bend);
+    }
+
+    // Trunk counter-rotation: the thorax turns against the pelvis; the neck undoes it so the head
+    // stays facing the way the walker goes.
+    Quat thorax = pelvis_world;
+    for (const int joint : spine) {
+      const Quat turn(AngleAxisd(-2.0 * f.twist / 3.0, Vec3::UnitY()));
+      pose.rotations[static_cast<std::size_t>(joint)] = turn;
+      thorax = thorax * turn;
+    }
+    pose.rotations[static_cast<std::size_t>(neck)] = Quat(AngleAxisd(f.twist, Vec3::UnitY()));
+    const double glance =
+        GlancePitch(actor, world, t, f.pelvis, DegToRad(config.glance_pitch_max_deg));
+    pose.rotations[static_cast<std::size_t>(head)] = PitchDown(glance);
+
+    // Arms swing opposite to the legs, the elbows slightly bent, more so in the forward swing.
+    for (int side = 0; side < 2; ++side) {
+      const Chain& c = side == 0 ? left : right;
+      const double outward = side == 0 ? 1.0 : -1.0;
+      const double leg_forward = side == 0 ? f.phase.left_forward : -f.phase.left_forward;
+      const double swing = -arm_swing * f.phase.envelope * leg_forward;
+      const Quat shoulder_world = thorax;  // the clavicle stays at rest
+      const Vec3 arm_direction =
+          (thorax * Vec3(0.12 * outward, -std::cos(swing), std::sin(swing))).normalized();
+      const Vec3 arm_rest = shoulder_world * skeleton.joints[c.fore_arm].offset.normalized();
+      const Quat arm_world =
+          (Quat::FromTwoVectors(arm_rest, arm_direction) * shoulder_world).normalized();
+      Vec3 thorax_forward = thorax * Vec3::UnitZ();
+      thorax_forward -= thorax_forward.dot(arm_direction) * arm_direction;
+      thorax_forward.normalize();
+      const double bend = elbow + 0.5 * std::max(0.0, swing);
+      const Vec3 fore_direction = std::cos(bend) * arm_direction + std::sin(bend) * thorax_forward;
+      const Vec3 fore_rest = arm_world * skeleton.joints[c.hand].offset.normalized();
+      const Quat fore_world =
+          (Quat::FromTwoVectors(fore_rest, fore_direction) * arm_world).normalized();
+      pose.rotations[static_cast<std::size_t>(c.arm)] =
+          (shoulder_world.conjugate() * arm_world).normalized();
+      pose.rotations[static_cast<std::size_t>(c.fore_arm)] =
+          (arm_world.conjugate() * fore_world).normalized();
+    }
+  }
+  return clip;
+}
+
+}  // namespace tauwalk::animation
