@@ -26,6 +26,8 @@ constexpr double kLineOverMarginM = 0.05;
 // The part of a normal swing (fractions of its length) over which the sole holds its clearance.
 constexpr double kNormalHoldBegin = 0.3;
 constexpr double kNormalHoldEnd = 0.7;
+// Landing foot centre ahead of the pelvis at heel strike, in normal steps.
+constexpr double kLandingReachSteps = 0.5;
 
 double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
 int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
@@ -229,7 +231,9 @@ void Walker::PlanNextStep(double t) {
   const Foot swing_foot = Other(last_landed_);
   const Vec2 planted = planted_[FootIndex(last_landed_)];
   const double foot_along = (planted - root.position).dot(heading);
-  const double reach = 0.5 * body_.step_length;  // Landing foot ahead of the pelvis at heel strike.
+  // How far ahead of the pelvis the foot lands: half a step, so that the pelvis is midway between
+  // the feet at each heel strike.
+  const double reach = kLandingReachSteps * body_.step_length;
   const double nominal = body_.step_length;
   const double v = body_.speed;
 
@@ -261,10 +265,10 @@ void Walker::PlanNextStep(double t) {
     duration = step_length / v;
     speed = std::max(0.0, goal_along - reach) / duration;
   } else if (footfalls_ == 0) {
-    // Gait initiation: the pelvis reaches half speed on average over the first step, so the first
-    // foot lands one normal step ahead of the stance.
+    // Gait initiation: the pelvis starts from rest and covers what is left of the first step after
+    // the reach, so the first foot lands one normal step ahead of the stance.
     duration = body_.step_time;
-    speed = 0.5 * nominal / duration;
+    speed = (nominal - reach) / duration;
   } else {
     step_length = ChooseStepLength(t, root, heading, foot_along);
     duration = step_length / v;
