@@ -28,6 +28,25 @@ int ValidateCommand(const std::vector<std::string>& files);
 // `tauwalk scene NAME`: a built-in scene as tauwalk.scene/1 JSON on stdout.
 int SceneCommand(const std::string& name);
 
+struct RealismOptions {
+  std::string dir;        // The output folder of `tauwalk run`: holds metrics.json (trace.json).
+  bool markdown = false;  // A Markdown table instead of aligned plain text.
+};
+
+// `tauwalk realism DIR [--markdown]`: per actor, each figure of DIR/metrics.json next to its human
+// reference range, the row of human-locomotion-data.md it comes from, and whether it is within.
+// A missing or unreadable DIR or metrics.json is bad input (exit 2).
+int RealismCommand(const RealismOptions& options);
+
+// The realism tables of a metrics.json text (trace.json text for the body heights; may be empty),
+// as RealismCommand prints them. Empty when the metrics are not a tauwalk.metrics/1 document.
+std::string FormatRealismTable(const std::string& metrics_json, const std::string& trace_json,
+                               bool markdown);
+
+// For `tauwalk run`'s summary: a heading line, then per actor how many figures are within the
+// human ranges and which are not. Each line ends in a newline; empty for unreadable metrics.
+std::string FormatRealismSummary(const std::string& metrics_json, const std::string& trace_json);
+
 // The names SceneCommand accepts.
 std::vector<std::string> BuiltinSceneNames();
 

@@ -93,6 +93,12 @@ int Main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember(BuiltinSceneNames()));
 
+  RealismOptions realism_options;
+  CLI::App* realism = app.add_subcommand(
+      "realism", "Print a run's figures next to human reference ranges (from DIR/metrics.json)");
+  realism->add_option("dir", realism_options.dir, "Output folder of `tauwalk run`")->required();
+  realism->add_flag("--markdown", realism_options.markdown, "Print a Markdown table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -103,6 +109,7 @@ int Main(int argc, char** argv) {
   if (run->parsed()) return RunCommand(run_options);
   if (validate->parsed()) return ValidateCommand(validate_files);
   if (scene->parsed()) return SceneCommand(scene_name);
+  if (realism->parsed()) return RealismCommand(realism_options);
   return kExitBadInput;  // require_subcommand(1) makes this unreachable.
 }
 

@@ -11,6 +11,7 @@
 #include "summary.h"
 #include "tauwalk/animation/pose_synthesis.h"
 #include "tauwalk/animation/skeleton.h"
+#include "tauwalk/eval/animation_metrics.h"
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/io/bvh.h"
 #include "tauwalk/io/gltf.h"
@@ -81,22 +82,29 @@ int RunCommand(const RunOptions& options) {
   }
   const eval::RunMetrics metrics = eval::Evaluate(world, run.value());
 
-  std::vector<io::OutputFile> files = {
-      {"trace.json", io::TraceToJson(world, run.value(), metrics)},
-      {"metrics.json", io::MetricsToJson(metrics)},
-      {"scene.json", WithNewline(scene::SceneToJson(scene.value()))},
-  };
-  // Full-body animation of every actor: one BVH each, and all of them in scene.glb.
+  // Full-body animation of every actor: one BVH each, and all of them in scene.glb; its figures,
+  // measured on the posed joints, go into metrics.json.
+  std::vector<io::OutputFile> bvh_files;
   std::vector<io::GltfActor> animated;
+  std::vector<eval::AnimationMetrics> animation_metrics;
   std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "scene.glb"};
   for (const sim::ActorRecord& actor : run->actors) {
     io::GltfActor a;
     a.name = actor.name;
     a.skeleton = animation::MakeSkeleton(actor.body);
     a.clip = animation::SynthesizeClip(actor, a.skeleton, world, options.pose);
-    files.push_back({BvhFileName(actor.name, taken), io::BvhToText(a.skeleton, a.clip)});
+    animation_metrics.push_back(eval::MeasureAnimation(a.skeleton, a.clip, actor, world));
+    bvh_files.push_back({BvhFileName(actor.name, taken), io::BvhToText(a.skeleton, a.clip)});
     animated.push_back(std::move(a));
   }
+  const std::string trace_json = io::TraceToJson(world, run.value(), metrics);
+  const std::string metrics_json = io::MetricsToJson(metrics, animation_metrics);
+  std::vector<io::OutputFile> files = {
+      {"trace.json", trace_json},
+      {"metrics.json", metrics_json},
+      {"scene.json", WithNewline(scene::SceneToJson(scene.value()))},
+  };
+  for (io::OutputFile& file : bvh_files) files.push_back(std::move(file));
   const Result<std::vector<std::uint8_t>> glb = io::WriteGlb(world, animated);
   if (!glb.ok()) {
     PrintErrors(glb.errors());
@@ -112,8 +120,8 @@ int RunCommand(const RunOptions& options) {
     std::vector<std::string> paths;
     for (const io::OutputFile& file : files)
       paths.push_back(FullPath(options.output_dir, file.name));
-    fmt::print("{}{}", FormatRunSummary(scene.value(), world, run.value(), metrics),
-               FormatWrittenFiles(paths));
+    fmt::print("{}{}{}", FormatRunSummary(scene.value(), world, run.value(), metrics),
+               FormatRealismSummary(metrics_json, trace_json), FormatWrittenFiles(paths));
   }
   return kExitOk;
 }

@@ -1,5 +1,9 @@
 #include "tauwalk/io/metrics_json.h"
 
+#include <cstddef>
+#include <optional>
+#include <utility>
+
 #include "io/json_format.h"
 
 namespace tauwalk::io {
@@ -59,7 +63,65 @@ Json LeadTrail(const eval::Summary& lead, const eval::Summary& trail) {
   return json;
 }
 
-Json ActorJson(const eval::ActorMetrics& actor) {
+Json Optional(const std::optional<double>& x) { return x ? Number(*x) : Json(); }
+
+Json PosedCrossingJson(const eval::PosedCrossing& crossing) {
+  Json json = Json::object();
+  json["obstacle"] = crossing.obstacle;
+  json["obstacle_height_m"] = Number(crossing.obstacle_height_m);
+  json["lead_clearance_m"] = Optional(crossing.lead_clearance_m);
+  json["trail_clearance_m"] = Optional(crossing.trail_clearance_m);
+  return json;
+}
+
+Json JointInsideJson(const eval::JointInside& inside) {
+  Json json = Json::object();
+  json["obstacle"] = inside.obstacle;
+  json["joint"] = inside.joint;
+  json["frame"] = inside.frame;
+  json["t_s"] = Number(inside.t_s);
+  json["depth_m"] = Number(inside.depth_m);
+  return json;
+}
+
+// The figures of eval::AnimationMetrics, measured on the posed joints (animation_metrics.h).
+Json AnimationJson(const eval::AnimationMetrics& a) {
+  Json crossings = Json::array();
+  for (const eval::PosedCrossing& c : a.crossings) crossings.push_back(PosedCrossingJson(c));
+  Json inside = Json::array();
+  for (const eval::JointInside& j : a.joints_inside) inside.push_back(JointInsideJson(j));
+
+  Json contacts = Json::object();
+  contacts["left"] = a.contacts_left;
+  contacts["right"] = a.contacts_right;
+  Json knee = Json::object();
+  knee["swing_peak_deg"] = Number(a.knee_swing_peak_deg);
+  knee["loading_peak_deg"] = Number(a.knee_loading_peak_deg);
+  knee["min_deg"] = Number(a.knee_min_deg);
+  knee["speed_max_deg_per_s"] = Number(a.knee_speed_max_deg_per_s);
+  Json hip = Json::object();
+  hip["flexion_max_deg"] = Number(a.hip_flexion_max_deg);
+  hip["angle_min_deg"] = Number(a.hip_angle_min_deg);
+
+  Json json = Json::object();
+  json["frames"] = a.frames;
+  json["fps"] = Number(a.fps);
+  json["contacts"] = std::move(contacts);
+  json["skate_mm"] = SummaryJson(a.skate_mm);
+  json["normal_steps"] = a.normal_steps;
+  json["knee"] = std::move(knee);
+  json["hip"] = std::move(hip);
+  json["ankle_toe_off_plantarflexion_deg"] = Number(a.ankle_toe_off_plantarflexion_deg);
+  json["stance_fraction"] = Number(a.stance_fraction);
+  json["double_support_fraction"] = Number(a.double_support_fraction);
+  json["min_toe_clearance_m"] = Number(a.min_toe_clearance_m);
+  json["crossings"] = std::move(crossings);
+  json["clearances_m"] = LeadTrail(a.lead_clearance_m, a.trail_clearance_m);
+  json["joints_inside"] = std::move(inside);
+  return json;
+}
+
+Json ActorJson(const eval::ActorMetrics& actor, const eval::AnimationMetrics* animation) {
   Json crossings = Json::array();
   for (const eval::CrossingFigures& crossing : actor.crossings) {
     crossings.push_back(CrossingJson(crossing));
@@ -81,14 +143,18 @@ Json ActorJson(const eval::ActorMetrics& actor) {
   json["normal_swing_min_clearance_m"] = Number(actor.normal_swing_min_clearance_m);
   json["walk_around_min_side_clearance_m"] = Number(actor.walk_around_min_side_clearance_m);
   json["contacts"] = std::move(contacts);
+  if (animation != nullptr) json["animation"] = AnimationJson(*animation);
   return json;
 }
 
 }  // namespace
 
-std::string MetricsToJson(const eval::RunMetrics& metrics) {
+std::string MetricsToJson(const eval::RunMetrics& metrics,
+                          const std::vector<eval::AnimationMetrics>& animation) {
   Json actors = Json::array();
-  for (const eval::ActorMetrics& actor : metrics.actors) actors.push_back(ActorJson(actor));
+  for (std::size_t i = 0; i < metrics.actors.size(); ++i) {
+    actors.push_back(ActorJson(metrics.actors[i], i < animation.size() ? &animation[i] : nullptr));
+  }
 
   Json json = Json::object();
   json["format"] = kMetricsFormat;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,77 @@ TEST_F(MetricsJsonTest, IdenticalInputGivesIdenticalBytes) {
   EXPECT_EQ(first, MetricsToJson(testing::MakeTestMetrics(world_)));
   ASSERT_FALSE(first.empty());
   EXPECT_EQ(first.back(), '\n');
+}
+
+// Animation figures as MeasureAnimation would give them, made up so each one is recognisable.
+eval::AnimationMetrics MakeAnimation() {
+  eval::AnimationMetrics a;
+  a.frames = 1165;
+  a.fps = 60.0;
+  a.contacts_left = 14;
+  a.contacts_right = 13;
+  a.skate_mm = {27, 0.31234567, 0.0, 0.9};
+  a.normal_steps = 19;
+  a.knee_swing_peak_deg = 64.1234567;
+  a.knee_loading_peak_deg = 17.5;
+  a.knee_min_deg = 1.25;
+  a.knee_speed_max_deg_per_s = 410.0;
+  a.hip_flexion_max_deg = 27.0;
+  a.hip_angle_min_deg = -9.5;
+  a.ankle_toe_off_plantarflexion_deg = 22.0;
+  a.stance_fraction = 0.61;
+  a.double_support_fraction = 0.22;
+  a.min_toe_clearance_m = 0.0191;
+  a.crossings = {{"can", 0.12, 0.16, std::nullopt}};
+  a.lead_clearance_m = {1, 0.16, 0.16, 0.16};
+  a.joints_inside = {{"post", "LeftHand_end", 120, 2.0, 0.004}};
+  return a;
+}
+
+TEST_F(MetricsJsonTest, WithoutAnimationFiguresThereIsNoAnimationBlock) {
+  EXPECT_FALSE(Walker().contains("animation"));
+  EXPECT_EQ(Text(), MetricsToJson(metrics_, {}));
+}
+
+TEST_F(MetricsJsonTest, WritesAnimationFiguresPerActor) {
+  // Only the first actor ("stander") has animation figures.
+  const Json parsed = Json::parse(MetricsToJson(metrics_, {MakeAnimation()}));
+  EXPECT_FALSE(parsed["actors"][1].contains("animation"));
+  const Json stander = parsed["actors"][0];
+  EXPECT_EQ(Keys(stander).back(), "animation");
+  const Json a = stander["animation"];
+  EXPECT_EQ(Keys(a),
+            (std::vector<std::string>{
+                "frames", "fps", "contacts", "skate_mm", "normal_steps", "knee", "hip",
+                "ankle_toe_off_plantarflexion_deg", "stance_fraction", "double_support_fraction",
+                "min_toe_clearance_m", "crossings", "clearances_m", "joints_inside"}));
+  EXPECT_EQ(a["frames"], 1165);
+  EXPECT_EQ(a["contacts"], Json::parse(R"({"left": 14, "right": 13})"));
+  EXPECT_EQ(Keys(a["skate_mm"]), (std::vector<std::string>{"count", "mean", "min", "max"}));
+  EXPECT_EQ(a["skate_mm"]["mean"].get<double>(), 0.312346);  // rounded to 1e-6
+  EXPECT_EQ(Keys(a["knee"]), (std::vector<std::string>{"swing_peak_deg", "loading_peak_deg",
+                                                       "min_deg", "speed_max_deg_per_s"}));
+  EXPECT_EQ(a["knee"]["swing_peak_deg"].get<double>(), 64.123457);
+  EXPECT_EQ(Keys(a["hip"]), (std::vector<std::string>{"flexion_max_deg", "angle_min_deg"}));
+  EXPECT_EQ(a["hip"]["angle_min_deg"].get<double>(), -9.5);
+  EXPECT_EQ(a["min_toe_clearance_m"].get<double>(), 0.0191);
+  ASSERT_EQ(a["crossings"].size(), 1u);
+  const Json can = a["crossings"][0];
+  EXPECT_EQ(Keys(can), (std::vector<std::string>{"obstacle", "obstacle_height_m",
+                                                 "lead_clearance_m", "trail_clearance_m"}));
+  EXPECT_EQ(can["lead_clearance_m"].get<double>(), 0.16);
+  EXPECT_TRUE(can["trail_clearance_m"].is_null());
+  EXPECT_EQ(a["clearances_m"]["lead"]["count"], 1);
+  EXPECT_EQ(a["clearances_m"]["trail"]["count"], 0);
+  ASSERT_EQ(a["joints_inside"].size(), 1u);
+  EXPECT_EQ(Keys(a["joints_inside"][0]),
+            (std::vector<std::string>{"obstacle", "joint", "frame", "t_s", "depth_m"}));
+  EXPECT_EQ(a["joints_inside"][0]["joint"], "LeftHand_end");
+}
+
+TEST_F(MetricsJsonTest, AnimationFiguresGiveIdenticalBytes) {
+  EXPECT_EQ(MetricsToJson(metrics_, {MakeAnimation(), MakeAnimation()}),
+            MetricsToJson(testing::MakeTestMetrics(world_), {MakeAnimation(), MakeAnimation()}));
 }
 
 TEST_F(MetricsJsonTest, EmptyRunIsValid) {

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "tauwalk/eval/animation_metrics.h"
 #include "tauwalk/eval/metrics.h"
 
 namespace tauwalk::io {
@@ -11,6 +13,11 @@ namespace tauwalk::io {
 // Serialises the metrics of a run. As in the trace: numbers rounded to 1e-6, keys in a fixed order,
 // obstacles by their scene id, a crossing with no trail swing (trail_step -1) has null trail
 // fields, and identical input gives identical bytes. Never throws.
-std::string MetricsToJson(const eval::RunMetrics& metrics);
+//
+// `animation` holds the figures measured on each actor's posed clip (eval::MeasureAnimation), in
+// the order of metrics.actors: actor i gets an "animation" object (after "contacts") when i <
+// animation.size(). Empty (the default): no animation objects, as before.
+std::string MetricsToJson(const eval::RunMetrics& metrics,
+                          const std::vector<eval::AnimationMetrics>& animation = {});
 
 }  // namespace tauwalk::io
