@@ -87,14 +87,6 @@ double HipAngle(const Vec3& hip, const Vec3& knee, const animation::Quat& pelvis
   return std::atan2(thigh.dot(forward), -thigh.y()) * kRadToDeg;
 }
 
-double DepthInside(const world::Obstacle& o, const Vec2& p) {
-  if (o.shape == scene::Shape::kCylinder) return std::max(o.radius - (p - o.center).norm(), 0.0);
-  const Vec2 local = o.ToLocal(p);
-  return std::max(
-      std::min(o.half_extents.x() - std::abs(local.x()), o.half_extents.y() - std::abs(local.y())),
-      0.0);
-}
-
 Vec2 Ground(const Vec3& p) { return {p.x(), p.z()}; }
 
 // Every frame posed once: positions of joints and end sites, and the pelvis' world rotation.
@@ -397,7 +389,7 @@ void FindJointsInside(const Skeleton& skeleton, const Posed& posed, const world:
       for (ObstacleId id : candidates) {
         const world::Obstacle& o = world.obstacle(id);
         if (p[k].y() >= o.height || !world::Contains(o, ground)) continue;
-        const double depth = std::min(o.height - p[k].y(), DepthInside(o, ground));
+        const double depth = std::min(o.height - p[k].y(), world::DepthInside(o, ground));
         if (!(depth > 0.0)) continue;
         const auto key = std::make_pair(id.index(), k);
         const auto it = open.find(key);

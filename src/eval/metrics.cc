@@ -243,15 +243,6 @@ std::vector<Contact> MergeEpisodes(std::vector<ContactEvent> events, const world
   return contacts;
 }
 
-// How far `p` lies inside the footprint: the distance to its nearest edge, 0 outside. [m]
-double DepthInside(const world::Obstacle& o, const Vec2& p) {
-  if (o.shape == scene::Shape::kCylinder) return std::max(o.radius - (p - o.center).norm(), 0.0);
-  const Vec2 local = o.ToLocal(p);
-  return std::max(
-      std::min(o.half_extents.x() - std::abs(local.x()), o.half_extents.y() - std::abs(local.y())),
-      0.0);
-}
-
 // A planted foot: where and how it stands, and for how long.
 struct Plant {
   Vec2 centre = Vec2::Zero();
@@ -270,7 +261,7 @@ std::optional<double> FootDepth(const world::Obstacle& o, const Plant& plant,
   const double half_width = 0.5 * body.foot_width;
   std::optional<double> depth;
   const auto sample = [&](const Vec2& p) {
-    if (world::Contains(o, p)) depth = std::max(depth.value_or(0.0), DepthInside(o, p));
+    if (world::Contains(o, p)) depth = std::max(depth.value_or(0.0), world::DepthInside(o, p));
   };
   for (const double along : {-body.heel_behind_centre, 0.0, body.toe_ahead_of_centre}) {
     for (const double side : {-half_width, 0.0, half_width}) {

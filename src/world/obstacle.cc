@@ -266,4 +266,12 @@ Interval LateralExtent(const Obstacle& o, const Vec2& origin, const Vec2& dir) {
   return {sc - reach, sc + reach};
 }
 
+double DepthInside(const Obstacle& o, const Vec2& p) {
+  if (o.shape == scene::Shape::kCylinder) return std::max(o.radius - (p - o.center).norm(), 0.0);
+  const Vec2 local = o.ToLocal(p);
+  return std::max(
+      std::min(o.half_extents.x() - std::abs(local.x()), o.half_extents.y() - std::abs(local.y())),
+      0.0);
+}
+
 }  // namespace tauwalk::world

@@ -52,6 +52,9 @@ bool Contains(const Obstacle& o, const Vec2& p, double pad = 0.0);
 // Horizontal distance from `p` to the footprint; 0 inside. [m]
 double DistanceTo(const Obstacle& o, const Vec2& p);
 
+// How far `p` lies inside the footprint: the distance to its nearest edge; 0 outside. [m]
+double DepthInside(const Obstacle& o, const Vec2& p);
+
 // The point of the footprint nearest to `p` (p itself when inside).
 Vec2 ClosestPoint(const Obstacle& o, const Vec2& p);
 
