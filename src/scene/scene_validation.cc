@@ -163,6 +163,7 @@ class SceneChecker {
       CheckPair(*actor.facing, base + "/facing", PairRule::kDirection);
     }
     CheckNumber(actor.start_time, base + "/start_time", kNonNegative);
+    CheckNumber(actor.goal_radius, base + "/goal_radius", kGoalRadiusRule);
     for (const BodyField& field : kBodyFields) {
       const std::optional<double>& value = actor.body.*field.member;
       if (value.has_value()) {

@@ -38,6 +38,8 @@ inline constexpr NumberRule kActorHeightRule{NumberRule::Kind::kRange, kMinActor
                                              kMaxActorHeight};
 inline constexpr NumberRule kActorSpeedRule{NumberRule::Kind::kRange, kMinActorSpeed,
                                             kMaxActorSpeed};
+inline constexpr double kMaxGoalRadius = 5.0;  // [m]
+inline constexpr NumberRule kGoalRadiusRule{NumberRule::Kind::kRange, 0.01, kMaxGoalRadius};
 
 // What a [a, b] pair must be.
 enum class PairRule {

@@ -105,6 +105,9 @@ void WriteActor(const ActorDesc& actor, std::string* out, int depth) {
   }
   if (actor.facing.has_value()) object.Member("facing", Pair(*actor.facing));
   if (actor.start_time != 0.0) object.Member("start_time", Number(actor.start_time));
+  if (actor.goal_radius != kDefaultGoalRadiusM) {
+    object.Member("goal_radius", Number(actor.goal_radius));
+  }
   bool any_override = false;
   for (const BodyField& field : kBodyFields) any_override |= (actor.body.*field.member).has_value();
   if (any_override) {

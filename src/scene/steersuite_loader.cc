@@ -934,6 +934,9 @@ class CaseBuilder {
       targets.pop_back();
       actor.waypoints = std::move(targets);
       actor.height = options_.actor_height;
+      // SteerSuite's agents complete a target once within their own radius of it; several of
+      // its cases send agents to one point, where the later ones stop beside the first.
+      actor.goal_radius = std::min(agent.radius, kMaxGoalRadius);
       // One speed per actor: the first goal's desiredSpeed, clamped into the range ValidateScene
       // accepts (the public cases use 1.3 m/s; a generated one goes up to 1.8).
       actor.speed = std::clamp(agent.goals.front().desired_speed, kMinActorSpeed, kMaxActorSpeed);

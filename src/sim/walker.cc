@@ -12,8 +12,6 @@
 namespace tauwalk::sim {
 namespace {
 
-// The run ends for an actor whose root stops within this of its goal. [m]
-constexpr double kGoalRadiusM = 0.3;
 // How far ahead the steering checks its path. [m]
 constexpr double kSteeringLookAheadM = 8.0;
 // A final step shorter than this fraction of the normal one is folded into the closing step.
@@ -30,11 +28,11 @@ constexpr double kNormalHoldEnd = 0.7;
 // A step that turns by the most a step may turn is this much slower (and so shorter); less of a
 // turn slows it with the square of the turn.
 constexpr double kTurnSlowing = 0.2;
-// A walker standing aside for others sets off again after this long at most, and stops for
-// others for no more than kMostWaitingS in all. [s]
-constexpr double kLongestWaitS = 3.0;
-constexpr double kMostWaitingS = 20.0;
+// A walker standing for others looks again about this often, as people glance up while they wait;
+// each at its own pace (kWaitLookSpread either way), so that walkers who stopped together do not
+// all set off at the same instant into the same gap. [s]
 constexpr double kWaitLookS = 0.2;
+constexpr double kWaitLookSpread = 0.25;
 // How far along the route the walker heads for. [m]
 constexpr double kRouteLookAheadM = 0.8;
 // A route corner the walker is past, on the way to the next, counts as passed within this. [m]
@@ -43,6 +41,17 @@ constexpr double kCornerPassedWithinM = 2.0;
 constexpr int kMaxRestarts = 5;
 // Landing foot centre ahead of the pelvis at heel strike, in normal steps.
 constexpr double kLandingReachSteps = 0.5;
+
+// A number in [0, 1) from the actor's id (FNV-1a): the same for the same id, whatever the actor
+// order.
+double IdFraction(const std::string& id) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : id) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  return static_cast<double>(h >> 11) / 9007199254740992.0;  // 2^53
+}
 
 double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
 int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
@@ -75,6 +84,7 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   record_.start_time_s = desc.start_time;
   verdicts_.assign(world.obstacles().size(), Verdict::kNone);
   swings_over_.assign(world.obstacles().size(), 0);
+  look_interval_s_ = kWaitLookS * (1.0 + kWaitLookSpread * (2.0 * IdFraction(desc.id) - 1.0));
   along_route_ = config.steering;
   along_route_.side_clearance_m = config.route_clearance_m;
   PlanRoute();
@@ -189,7 +199,18 @@ steering::Neighbour Walker::View(double t) const {
   }
   const RootKey root = RootAtTime(t);
   n.position = root.position;
-  n.velocity = root.speed * YawToDirection(root.yaw);
+  // The mean velocity over what is left of the step under way: where the step will take it.
+  const double left = segment_start_.t + segment_duration_ - t;
+  if (left > 1e-3) {
+    const RootKey end =
+        AdvanceRoot(segment_start_, segment_end_yaw_, segment_duration_, segment_duration_);
+    n.velocity = (end.position - root.position) / left;
+  } else {
+    n.velocity = root.speed * YawToDirection(root.yaw);
+  }
+  if (TargetIsGoal() && root.speed > 1e-6) {
+    n.stands_in_s = (destination_ - root.position).norm() / root.speed;
+  }
   return n;
 }
 
@@ -203,23 +224,25 @@ void Walker::Tick(double t, double dt, std::span<const steering::Neighbour> crow
     Start(std::max(t, desc_.start_time));
   }
   if (phase_ == Phase::kWaiting) {
-    // Standing aside for another walker: set off again once the way is clear, or after a while
-    // (people do not wait for ever).
-    // A look every kWaitLookS, as people glance up while they wait, not every update.
+    // Standing for another walker: set off again once a step is safe.
     if (t < next_look_s_) return;
-    next_look_s_ = t + kWaitLookS;
-    if (WayIsClear(t) || t - waiting_since_s_ >= kLongestWaitS || t >= max_time_s_) {
-      waited_s_ += t - waiting_since_s_;
-      footfalls_ = 0;
-      phase_ = Phase::kWalking;
-      PlanNextStep(t);
+    next_look_s_ = t + look_interval_s_;
+    // Tries to set off as from a stance; the step planner waits on if no step is safe yet.
+    const double since = waiting_since_s_;
+    footfalls_ = 0;
+    phase_ = Phase::kWalking;
+    PlanNextStep(t);
+    if (phase_ == Phase::kWaiting) {
+      waiting_since_s_ = since;
+    } else {
+      waited_s_ += t - since;
     }
     return;
   }
   Perceive(t, dt);
-  while ((phase_ == Phase::kWalking || phase_ == Phase::kFinalStep ||
-          phase_ == Phase::kClosingStep) &&
-         next_footfall_s_ <= t + dt) {
+  while (
+      (phase_ == Phase::kWalking || phase_ == Phase::kFinalStep || phase_ == Phase::kClosingStep) &&
+      next_footfall_s_ <= t + dt) {
     OnFootfall(next_footfall_s_);
   }
 }
@@ -300,12 +323,10 @@ void Walker::OnFootfall(double t) {
     segment_start_ = RootKey{t, end.position, end.yaw, 0.0};
     segment_duration_ = 0.0;
     record_.root.push_back(segment_start_);
-    const bool at_goal = (end.position - desc_.goal).norm() <= kGoalRadiusM;
+    const bool at_goal = (end.position - desc_.goal).norm() <= desc_.goal_radius;
     if (stopping_for_walker_ && !at_goal) {
       stopping_for_walker_ = false;
-      phase_ = Phase::kWaiting;
-      waiting_since_s_ = t;
-      next_look_s_ = t;
+      Wait(t, segment_start_);
       return;
     }
     // Stopped short (another walker in the way, or no clear way on just then): start again from
@@ -365,11 +386,17 @@ void Walker::PlanNextStep(double t) {
   // it is avoiding; the run ends for it as blocked. Planned routes around such things are the
   // route planner's job, not this reactive layer's.
   bool blocked = false;
+  // A target inside the circle the walk turns on at its fullest turn cannot be reached by walking
+  // on: people turn on the spot, with short steps turned twice as far. Setting off from standing,
+  // the first step may turn as far.
+  steer_ = config_.steering;
+  const bool turn_on_the_spot = phase_ == Phase::kWalking && TargetIsBeyondTurn(root, to_target);
+  if (turn_on_the_spot || footfalls_ == 0) steer_.max_turn_per_step_deg *= 2.0;
   if (phase_ == Phase::kWalking && to_target.norm() > 1e-6) {
     bool clear = true;
     heading = steering::ChooseHeading(world_, avoid_, root.position, current, to_target,
-                                      std::min(ahead, kSteeringLookAheadM), body_,
-                                      config_.steering, &clear, &detour_side_);
+                                      std::min(ahead, kSteeringLookAheadM), body_, steer_, &clear,
+                                      &detour_side_);
     if (!clear && (footfalls_ > 0 || restarts_ > 0)) {
       blocked = true;
       heading = current;
@@ -381,14 +408,20 @@ void Walker::PlanNextStep(double t) {
     const Vec2 target_direction = to_target.normalized();
     std::erase_if(avoid_, [&](ObstacleId id) {
       const bool in_the_way =
-          !steering::PathIsClear(world_, std::span(&id, 1), root.position, target_direction,
-                                 ahead, body_, config_.steering);
+          !steering::PathIsClear(world_, std::span(&id, 1), root.position, target_direction, ahead,
+                                 body_, config_.steering);
       if (!in_the_way) verdicts_[id.index()] = Verdict::kNone;
       return !in_the_way;
     });
   }
   if (avoid_.empty()) detour_side_ = 0;
   RecordPassedHurdles(root, heading);
+  // The route keeps clear of the planned obstacles along its lines, but the walk rounds its corners
+  // and turns for others: the step's heading must keep the route's clearance from them too. Done
+  // before the others are considered, whose choice then only turns to headings that are clear.
+  if (phase_ == Phase::kWalking && !blocked && navmesh_ != nullptr) {
+    heading = KeepClearOfPlanned(root, current, heading);
+  }
   // Other walkers: the step turns or shortens to keep clear of them, unless a crossing is being
   // timed (its steps are fixed by the obstacle) or the walk is starting or ending.
   double speed_fraction = 1.0;
@@ -396,22 +429,28 @@ void Walker::PlanNextStep(double t) {
     const steering::SocialChoice social = AvoidWalkers(root, heading);
     heading = social.heading;
     speed_fraction = social.speed_fraction;
-    // Someone is about to be met whatever step is taken: stop (feet together) and let them by.
-    if (social.stop && footfalls_ > 0 && waited_s_ < kMostWaitingS) {
+    // No step is safe from the others: stop (feet together) and let them by; standing, stay.
+    if (social.stop) {
+      const Vec2 wanted = to_target.norm() > 1e-6 ? Vec2(to_target.normalized()) : current;
+      const double off = WrapAngle(DirectionToYaw(wanted) - root.yaw);
+      const double most = DegToRad(steer_.max_turn_per_step_deg);
+      if (footfalls_ == 0 && std::abs(off) <= DegToRad(config_.steering.max_turn_per_step_deg)) {
+        Wait(t, root);
+        return;
+      }
+      // Stopping, or standing turned away from where it wants to go: the closing step brings the
+      // feet together, turning toward the target on the spot as it does, so that the way on is
+      // one step when it opens.
       blocked = true;
       stopping_for_walker_ = true;
-      heading = current;
+      heading = footfalls_ == 0 ? YawToDirection(root.yaw + std::clamp(off, -most, most)) : current;
     }
     // Sharp turns are taken with shorter steps.
     const double turn = std::acos(std::clamp(heading.dot(current), -1.0, 1.0));
     const double full = DegToRad(config_.steering.max_turn_per_step_deg);
     speed_fraction =
         std::min(speed_fraction, 1.0 - kTurnSlowing * std::pow(std::min(turn / full, 1.0), 2.0));
-  }
-  // The route keeps clear of the planned obstacles along its lines, but the walk rounds its corners
-  // and turns for others: the step's heading must keep the route's clearance from them too.
-  if (phase_ == Phase::kWalking && !blocked && navmesh_ != nullptr) {
-    heading = KeepClearOfPlanned(root, current, heading);
+    if (turn_on_the_spot) speed_fraction = config_.social.min_speed_fraction;
   }
 
   const double yaw = DirectionToYaw(heading);
@@ -434,7 +473,11 @@ void Walker::PlanNextStep(double t) {
   const double remaining = goal_along - foot_along;
   const bool goal_is_close = phase_ == Phase::kWalking && TargetIsGoal() && footfalls_ > 0 &&
                              remaining <= nominal && to_target.norm() <= reach + nominal;
-  if (phase_ == Phase::kFinalStep || blocked ||
+  // Within the goal's radius the walk is over (a goal radius wider than the reach is met before the
+  // last step would land level with the goal).
+  const bool arrived = phase_ == Phase::kWalking && TargetIsGoal() && !unreachable_ &&
+                       footfalls_ > 0 && (desc_.goal - root.position).norm() <= desc_.goal_radius;
+  if (phase_ == Phase::kFinalStep || blocked || arrived ||
       (goal_is_close && remaining < kShortestFinalStep * nominal)) {
     // The other foot closes beside the last one; the pelvis settles between them.
     phase_ = Phase::kClosingStep;
@@ -449,7 +492,8 @@ void Walker::PlanNextStep(double t) {
     explicit_landing = true;
     step_length = remaining;
     land_along = goal_along;
-    duration = step_length / v;
+    // At the pace chosen for the others around, as any step.
+    duration = step_length / (speed_fraction * v);
     speed = std::max(0.0, goal_along - reach) / duration;
   } else if (footfalls_ == 0) {
     // Gait initiation: the pelvis starts from rest and covers what is left of the first step after
@@ -501,6 +545,19 @@ void Walker::PlanNextStep(double t) {
   next_footfall_s_ = step.land_s;
 }
 
+bool Walker::TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) const {
+  const double distance = to_target.norm();
+  if (distance < 1e-6) return false;
+  const double full = DegToRad(config_.steering.max_turn_per_step_deg);
+  const double bearing =
+      std::acos(std::clamp(to_target.dot(YawToDirection(root.yaw)) / distance, -1.0, 1.0));
+  if (bearing <= full) return false;
+  // The circle a walk at normal steps turns on, each step turning the most it may.
+  const double turning_radius = body_.step_length / (2.0 * std::sin(0.5 * full));
+  return distance <
+         2.0 * turning_radius * std::max(std::sin(bearing), bearing > kPi / 2 ? 1.0 : 0.0);
+}
+
 Vec2 Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current, const Vec2& heading) {
   const double look_ahead = body_.step_length;
   world_.QueryDisc(root.position, look_ahead + body_.half_width() + config_.route_clearance_m + 1.0,
@@ -512,19 +569,18 @@ Vec2 Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current, const 
     return heading;
   }
   bool clear = true;
+  steering::SteeringConfig route = along_route_;
+  route.max_turn_per_step_deg = steer_.max_turn_per_step_deg;
   const Vec2 kept = steering::ChooseHeading(world_, planned_ids_, root.position, current, heading,
-                                            look_ahead, body_, along_route_, &clear);
+                                            look_ahead, body_, route, &clear);
   return clear ? kept : heading;
 }
 
-bool Walker::WayIsClear(double t) {
-  const RootKey root = RootAtTime(t);
-  const Vec2 to_target = Target(root.position) - root.position;
-  if (to_target.norm() < 1e-6) return true;
-  RootKey facing = root;
-  facing.yaw = DirectionToYaw(to_target);
-  const steering::SocialChoice c = AvoidWalkers(facing, to_target.normalized());
-  return c.least_tau_s >= 2.0 * config_.social.stop_tau_s;
+void Walker::Wait(double t, const RootKey& root) {
+  phase_ = Phase::kWaiting;
+  waiting_since_s_ = t;
+  next_look_s_ = t + look_interval_s_;
+  if (record_.root.empty()) record_.root.push_back(root);
 }
 
 steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& heading) {
@@ -541,7 +597,8 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
   // A turn away from a walker must keep clear of the obstacles around, and stay within the turn
   // a step allows from the way the walker faces now.
   const double look_ahead = 2.0 * body_.step_length;
-  world_.QueryDisc(root.position, look_ahead + body_.half_width() + config_.steering.side_clearance_m,
+  world_.QueryDisc(root.position,
+                   look_ahead + body_.half_width() + config_.steering.side_clearance_m,
                    scratch_ids_);
   std::erase_if(scratch_ids_,
                 [&](ObstacleId id) { return verdicts_[id.index()] == Verdict::kStepOver; });
@@ -555,7 +612,7 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
     std::erase_if(scratch_ids_, [&](ObstacleId id) { return world_.obstacle(id).planned; });
   }
   const Vec2 current = YawToDirection(root.yaw);
-  const double max_turn = DegToRad(config_.steering.max_turn_per_step_deg);
+  const double max_turn = DegToRad(steer_.max_turn_per_step_deg);
   const auto is_clear = [&](const Vec2& direction) {
     return direction.dot(current) >= std::cos(max_turn) - 1e-9 &&
            steering::PathIsClear(world_, scratch_ids_, root.position, direction, look_ahead, body_,
@@ -563,8 +620,16 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
            steering::PathIsClear(world_, planned_ids_, root.position, direction, look_ahead, body_,
                                  along_route_);
   };
-  return steering::ChooseSocialStep(root.position, heading, body_.speed, body_.half_width(),
-                                    neighbours_, max_turn, config_.social, is_clear);
+  steering::SocialWalker self;
+  self.position = root.position;
+  self.preferred = heading;
+  self.facing = YawToDirection(root.yaw);
+  self.speed = body_.speed;
+  self.radius = body_.half_width();
+  self.step_time_s = body_.step_time;
+  self.stop_distance_m = kLandingReachSteps * body_.step_length;
+  if (TargetIsGoal()) self.stands_after_m = std::max((destination_ - root.position).norm(), 1e-3);
+  return steering::ChooseSocialStep(self, neighbours_, max_turn, config_.social, is_clear);
 }
 
 void Walker::CollectHurdles(double t, const RootKey& root, const Vec2& heading, double foot_along) {

@@ -83,7 +83,7 @@ class Walker {
   steering::SteeringConfig along_route_;
   std::vector<Vec2> waypoints_;  // Route corners still to pass, in order, before destination_.
   std::vector<bool> is_scene_waypoint_;  // Per entry of waypoints_: a scene waypoint, not a corner.
-  Vec2 destination_ = Vec2::Zero();  // The goal, or the closest reachable point to it.
+  Vec2 destination_ = Vec2::Zero();      // The goal, or the closest reachable point to it.
   bool unreachable_ = false;
   std::size_t next_waypoint_ = 0;
 
@@ -98,17 +98,23 @@ class Walker {
 
   Vec2 planted_[2];  // Left, right foot centres.
   Foot last_landed_ = Foot::kLeft;
-  int footfalls_ = 0;  // Footfalls landed since the stance.
-  int restarts_ = 0;   // Times it set off again after stopping short of the goal.
+  int footfalls_ = 0;                 // Footfalls landed since the stance.
+  int restarts_ = 0;                  // Times it set off again after stopping short of the goal.
   bool stopping_for_walker_ = false;  // The closing step under way is a stop to let someone by.
   double waiting_since_s_ = 0.0;
-  double next_look_s_ = 0.0;  // When a waiting walker next checks whether the way is clear.
-  double waited_s_ = 0.0;  // In all, standing for others. [s]
-  // Whether setting off now would meet no one too soon.
-  bool WayIsClear(double t);
+  double next_look_s_ = 0.0;      // When a waiting walker next checks whether the way is clear.
+  double look_interval_s_ = 0.0;  // How often it checks. [s]
+  double waited_s_ = 0.0;         // In all, standing for others. [s]
+  // Stands at `root` from t until a step is safe.
+  void Wait(double t, const RootKey& root);
   // `heading`, or the nearest heading to it that keeps the route's clearance from the planned
   // obstacles for the coming step.
   Vec2 KeepClearOfPlanned(const RootKey& root, const Vec2& current, const Vec2& heading);
+  // Whether the target lies inside the circle the walk turns on (turning on the spot is needed).
+  bool TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) const;
+  // The steering of the coming step: the configured one, with the turn limit doubled when turning
+  // on the spot.
+  steering::SteeringConfig steer_;
   double previous_steps_[2] = {0.0, 0.0};
 
   std::vector<Verdict> verdicts_;    // Per obstacle.

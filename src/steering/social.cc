@@ -1,5 +1,6 @@
 #include "tauwalk/steering/social.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -10,9 +11,13 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Below this a predicted contact counts as immediate: the energy stays finite and largest. [s]
 constexpr double kShortestTauS = 0.05;
+// A neighbour slower than this is taken as standing (or shuffling), not as walking. [m/s]
+constexpr double kWalkingSpeed = 0.3;
 // Heading offsets tried, in order (right before left, so that two walkers meeting head-on both
 // pass on the right and do not mirror each other into a dance). [deg]
-constexpr std::array<double, 13> kTurnsDeg = {0, -5, 5, -10, 10, -15, 15, -20, 20, -30, 30, -45, 45};
+// Turns past 30 degrees are only ever open to a walker turning on the spot.
+constexpr std::array<double, 15> kTurnsDeg = {0,  -5,  5,  -10, 10, -15, 15, -20,
+                                              20, -30, 30, -45, 45, -60, 60};
 constexpr std::array<double, 4> kSpeedSteps = {1.0, 0.8, 0.6, 0.0};  // 0: the slowest allowed
 
 }  // namespace
@@ -25,7 +30,24 @@ double TimeToCollision(const Vec2& p, const Vec2& v, double radius) {
   if (a <= 0.0 || b <= 0.0) return kInfinity;  // not approaching
   const double discriminant = b * b - a * c;
   if (discriminant <= 0.0) return kInfinity;  // passing clear
-  return c / (b + std::sqrt(discriminant));    // the smaller root, without cancellation
+  return c / (b + std::sqrt(discriminant));   // the smaller root, without cancellation
+}
+
+double TimeToCollisionStopping(const Vec2& p, const Vec2& own, double own_stop_s, const Vec2& other,
+                               double other_stop_s, double radius) {
+  // Piecewise: both moving, then one of them, then neither.
+  const double first = std::min(own_stop_s, other_stop_s);
+  const double tau = TimeToCollision(p, own - other, radius);
+  if (tau <= first || !std::isfinite(first)) return tau;
+  const Vec2 at_first = p - (own - other) * first;
+  const bool own_stops_first = own_stop_s <= other_stop_s;
+  const Vec2 moving = own_stops_first ? Vec2(-other) : own;
+  const double second = std::max(own_stop_s, other_stop_s);
+  const double later = TimeToCollision(at_first, moving, radius);
+  if (first + later <= second || !std::isfinite(second)) return first + later;
+  // Both standing: they meet only if they stand within reach.
+  const Vec2 at_second = at_first - moving * (second - first);
+  return at_second.squaredNorm() <= radius * radius ? second : kInfinity;
 }
 
 double InteractionEnergy(double tau_s, const SocialConfig& config) {
@@ -34,10 +56,11 @@ double InteractionEnergy(double tau_s, const SocialConfig& config) {
   return config.energy_k / (tau * tau) * std::exp(-tau / config.tau0_s);
 }
 
-SocialChoice ChooseSocialStep(const Vec2& position, const Vec2& preferred, double preferred_speed,
-                              double own_radius, std::span<const Neighbour> neighbours,
+SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
                               double max_turn_rad, const SocialConfig& config,
                               const std::function<bool(const Vec2&)>& is_clear) {
+  const Vec2& position = self.position;
+  const Vec2& preferred = self.preferred;
   SocialChoice choice;
   choice.heading = preferred;
   choice.least_tau_s = kInfinity;
@@ -49,45 +72,86 @@ SocialChoice ChooseSocialStep(const Vec2& position, const Vec2& preferred, doubl
   if (!any) return choice;
 
   const double yaw = DirectionToYaw(preferred);
-  const auto score = [&](const Vec2& direction, double fraction, double* least_tau) {
-    const Vec2 velocity = fraction * preferred_speed * direction;
+  // The cost of a candidate velocity, the least time-to-collision it meets, and whether it is safe.
+  const auto score = [&](const Vec2& direction, double fraction, double* least_tau, bool* safe) {
+    const double speed = fraction * self.speed;
+    const Vec2 velocity = speed * direction;
+    const double stands_s = self.stands_after_m / speed;
+    // Until the walker could stand: this step, then the closing step (taken as the time it would
+    // need to cover the stopping distance at this velocity), then a reaction time.
+    const double horizon =
+        self.step_time_s / std::sqrt(fraction) + self.stop_distance_m / speed + config.reaction_s;
     double energy = 0.0;
     *least_tau = kInfinity;
+    *safe = true;
     for (const Neighbour& n : neighbours) {
       const Vec2 p = n.position - position;
-      if (!n.present || p.squaredNorm() > range2) continue;
+      const double distance2 = p.squaredNorm();
+      if (!n.present || distance2 > range2) continue;
+      const Vec2 closing = velocity - n.velocity;
+      const double contact = self.radius + n.radius + config.contact_margin_m;
+      const double personal = std::max(self.radius + n.radius + config.personal_space_m, contact);
+      // Inside the other's personal space already, the energy goes by the time until the bodies
+      // touch, so that the way out still costs less than the way in.
       const double tau =
-          TimeToCollision(p, velocity - n.velocity, own_radius + n.radius + config.personal_space_m);
+          TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s,
+                                  distance2 > personal * personal ? personal : contact);
       *least_tau = std::min(*least_tau, tau);
       if (tau < config.max_tau_s) energy += InteractionEnergy(tau, config);
+      // Touching already, only moving apart is safe. Otherwise the step must be safe if the other
+      // walks on as it goes; and, for a walking neighbour on this walker's right, whom it gives
+      // way to, also if that one slows as much as this walker would: two walkers who both slow to
+      // let the other go first would meet where they both dawdle, so one of them (the one with the
+      // other on its right, as on the road) takes care of it.
+      const auto meets = [&](const Vec2& other) {
+        return TimeToCollisionStopping(p, velocity, stands_s, other, n.stands_in_s, contact) <
+               horizon;
+      };
+      const bool gives_way = n.velocity.squaredNorm() > kWalkingSpeed * kWalkingSpeed &&
+                             LeftOf(self.facing).dot(p) < 0.0;
+      const bool unsafe =
+          distance2 <= contact * contact
+              ? p.dot(closing) > 0.0
+              : meets(n.velocity) || (gives_way && fraction < 1.0 && meets(fraction * n.velocity));
+      *safe = *safe && !unsafe;
     }
     const double turn = 1.0 - direction.dot(preferred);
     const double slow = 1.0 - fraction;
     return config.turn_weight * turn + config.slow_weight * slow * slow + energy;
   };
 
-  double best = score(preferred, 1.0, &choice.least_tau_s);
-  const double preferred_cost = best;
+  struct Candidate {
+    Vec2 heading;
+    double fraction = 1.0;
+    double least_tau = kInfinity;
+    double cost = kInfinity;
+  };
+  Candidate preferred_walk{preferred, 1.0};
+  bool preferred_safe = true;
+  preferred_walk.cost = score(preferred, 1.0, &preferred_walk.least_tau, &preferred_safe);
+  Candidate cheapest = preferred_walk;
+  Candidate cheapest_safe = preferred_safe ? preferred_walk : Candidate{preferred};
   for (const double turn_deg : kTurnsDeg) {
     const double turn = DegToRad(turn_deg);
     if (std::abs(turn) > max_turn_rad + 1e-9) continue;
     const Vec2 direction = YawToDirection(yaw + turn);
     if (turn_deg != 0.0 && !is_clear(direction)) continue;
     for (const double step : kSpeedSteps) {
-      const double fraction = step > 0.0 ? std::max(step, config.min_speed_fraction)
-                                         : config.min_speed_fraction;
-      double least_tau = kInfinity;
-      const double cost = score(direction, fraction, &least_tau);
-      if (cost < best - 1e-12) {
-        best = cost;
-        choice.heading = direction;
-        choice.speed_fraction = fraction;
-        choice.least_tau_s = least_tau;
-      }
+      Candidate c{direction, step > 0.0 ? std::max(step, config.min_speed_fraction)
+                                        : config.min_speed_fraction};
+      bool safe = true;
+      c.cost = score(direction, c.fraction, &c.least_tau, &safe);
+      if (c.cost < cheapest.cost - 1e-12) cheapest = c;
+      if (safe && c.cost < cheapest_safe.cost - 1e-12) cheapest_safe = c;
     }
   }
-  choice.adjusted = best < preferred_cost - 1e-12;
-  choice.stop = choice.least_tau_s < config.stop_tau_s;
+  const bool any_safe = std::isfinite(cheapest_safe.cost);
+  const Candidate& chosen = any_safe ? cheapest_safe : cheapest;
+  choice.heading = chosen.heading;
+  choice.speed_fraction = chosen.fraction;
+  choice.least_tau_s = chosen.least_tau;
+  choice.adjusted = chosen.fraction != 1.0 || chosen.heading != preferred;
+  choice.stop = !any_safe;
   return choice;
 }
 

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "scenarios/scenario_runner.h"
@@ -62,7 +62,8 @@ double LargestHeadingOff(const sim::ActorRecord& actor, const Vec2& line) {
 }
 
 TEST(WalkersTest, HeadOnBothStepAsideAndPass) {
-  const ScenarioRun r = RunScene(Open({Actor("east", {0, 0}, {20, 0}), Actor("west", {20, 0}, {0, 0})}));
+  const ScenarioRun r =
+      RunScene(Open({Actor("east", {0, 0}, {20, 0}), Actor("west", {20, 0}, {0, 0})}));
   ExpectCleanWalk(r);
   EXPECT_GT(LeastGap(r, "east", "west"), 0.05);
   // The avoidance is in the feet: the walk turns off the line and comes back.
@@ -71,7 +72,8 @@ TEST(WalkersTest, HeadOnBothStepAsideAndPass) {
 }
 
 TEST(WalkersTest, CrossingAtRightAnglesNoOneTouches) {
-  const ScenarioRun r = RunScene(Open({Actor("east", {0, 0}, {16, 0}), Actor("north", {8, 8}, {8, -8})}));
+  const ScenarioRun r =
+      RunScene(Open({Actor("east", {0, 0}, {16, 0}), Actor("north", {8, 8}, {8, -8})}));
   ExpectCleanWalk(r);
   EXPECT_GT(LeastGap(r, "east", "north"), 0.05);
 }
@@ -88,24 +90,24 @@ TEST(WalkersTest, OvertakingASlowerWalker) {
 
 TEST(WalkersTest, AloneTheWalkIsUnchangedByOthersFarAway) {
   const ScenarioRun alone = RunScene(Open({Actor("a", {0, 0}, {20, 0})}));
-  const ScenarioRun with = RunScene(Open({Actor("a", {0, 0}, {20, 0}), Actor("b", {0, 40}, {20, 40})}));
+  const ScenarioRun with =
+      RunScene(Open({Actor("a", {0, 0}, {20, 0}), Actor("b", {0, 40}, {20, 40})}));
   const sim::ActorRecord& x = alone.record("a");
   const sim::ActorRecord& y = with.record("a");
   ASSERT_EQ(x.footsteps.size(), y.footsteps.size());
-  for (std::size_t i = 0; i < x.footsteps.size(); ++i) EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to);
+  for (std::size_t i = 0; i < x.footsteps.size(); ++i)
+    EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to);
   EXPECT_LT(LargestStepChange(x), 0.35);
 }
 
 // Stopping for someone and setting off again keeps the feet in order: they alternate, and a foot
-// lifts only after it has landed. SteerSuite's double-squeeze makes walkers that stop for others
-// (SocialConfig::stop_tau_s, off by default) wait for each other.
+// lifts only after it has landed. SteerSuite's double-squeeze makes walkers stop for each other
+// (SocialConfig::safety_horizon_s).
 TEST(WalkersTest, StoppingAndSettingOffKeepsTheFeetInOrder) {
   const std::string file =
       std::string(TAUWALK_SHARED_DIR) + "/scenarios/steersuite/double-squeeze.xml";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no SteerSuite case at " << file;
-  sim::SimConfig config;
-  config.social.stop_tau_s = 1.0;
-  const ScenarioRun r = RunScene(scene::LoadSteerSuiteFile(file).value(), config);
+  const ScenarioRun r = RunScene(scene::LoadSteerSuiteFile(file).value());
   int waits = 0;
   for (const sim::ActorRecord& a : r.run.actors) {
     SCOPED_TRACE(a.name);
@@ -115,16 +117,20 @@ TEST(WalkersTest, StoppingAndSettingOffKeepsTheFeetInOrder) {
       if (i >= 2) {
         EXPECT_GE(a.footsteps[i].lift_s, a.footsteps[i - 2].land_s) << "step " << i;
       }
-      // A wait: standing longer than a double support between landing and the next lift.
-      if (a.footsteps[i].lift_s - a.footsteps[i - 1].land_s > a.body.step_time) ++waits;
+    }
+    // A stop: the pelvis at rest between two walking stretches.
+    for (std::size_t k = 1; k + 1 < a.root.size(); ++k) {
+      if (a.root[k].speed == 0.0 && a.root[k + 1].speed > 0.0) ++waits;
     }
   }
   EXPECT_GT(waits, 0);
 }
 
 TEST(WalkersTest, ActorOrderDoesNotChangeTheMeeting) {
-  const ScenarioRun a = RunScene(Open({Actor("east", {0, 0}, {20, 0.3}), Actor("west", {20, 0}, {0, 0})}));
-  const ScenarioRun b = RunScene(Open({Actor("west", {20, 0}, {0, 0}), Actor("east", {0, 0}, {20, 0.3})}));
+  const ScenarioRun a =
+      RunScene(Open({Actor("east", {0, 0}, {20, 0.3}), Actor("west", {20, 0}, {0, 0})}));
+  const ScenarioRun b =
+      RunScene(Open({Actor("west", {20, 0}, {0, 0}), Actor("east", {0, 0}, {20, 0.3})}));
   for (const char* id : {"east", "west"}) {
     const sim::ActorRecord& x = a.record(id);
     const sim::ActorRecord& y = b.record(id);

@@ -10,6 +10,16 @@ namespace {
 
 const auto kAllClear = [](const Vec2&) { return true; };
 
+// A walker at the origin heading along +X at 1.35 m/s.
+SocialWalker WalkerAtOrigin() {
+  SocialWalker w;
+  w.position = {0.0, 0.0};
+  w.preferred = {1.0, 0.0};
+  w.speed = 1.35;
+  w.radius = 0.23;
+  return w;
+}
+
 TEST(TimeToCollision, HeadOnClosesTheGapAtTheClosingSpeed) {
   // 10 m apart, closing at 2 m/s, touching at 1 m: 4.5 s.
   EXPECT_NEAR(TimeToCollision({10.0, 0.0}, {2.0, 0.0}, 1.0), 4.5, 1e-12);
@@ -30,13 +40,13 @@ TEST(InteractionEnergy, FallsWithTimeToCollision) {
   EXPECT_GT(InteractionEnergy(1.0, config), InteractionEnergy(3.0, config));
   EXPECT_EQ(InteractionEnergy(INFINITY, config), 0.0);
   // The power law itself: k / tau^2 * exp(-tau / tau0).
-  EXPECT_NEAR(InteractionEnergy(2.0, config), config.energy_k / 4.0 * std::exp(-2.0 / config.tau0_s),
-              1e-12);
+  EXPECT_NEAR(InteractionEnergy(2.0, config),
+              config.energy_k / 4.0 * std::exp(-2.0 / config.tau0_s), 1e-12);
 }
 
 TEST(ChooseSocialStep, AloneKeepsThePreferredWalk) {
-  const SocialChoice c = ChooseSocialStep({0, 0}, {1, 0}, 1.35, 0.23, {}, DegToRad(30),
-                                          SocialConfig{}, kAllClear);
+  const SocialChoice c =
+      ChooseSocialStep(WalkerAtOrigin(), {}, DegToRad(30), SocialConfig{}, kAllClear);
   EXPECT_FALSE(c.adjusted);
   EXPECT_EQ(c.speed_fraction, 1.0);
   EXPECT_NEAR(c.heading.x(), 1.0, 1e-12);
@@ -44,8 +54,8 @@ TEST(ChooseSocialStep, AloneKeepsThePreferredWalk) {
 
 TEST(ChooseSocialStep, HeadOnWalkerIsAvoidedByTurningRight) {
   const std::vector<Neighbour> others = {{{6.0, 0.0}, {-1.35, 0.0}, 0.23}};
-  const SocialChoice c = ChooseSocialStep({0, 0}, {1, 0}, 1.35, 0.23, others, DegToRad(30),
-                                          SocialConfig{}, kAllClear);
+  const SocialChoice c =
+      ChooseSocialStep(WalkerAtOrigin(), others, DegToRad(30), SocialConfig{}, kAllClear);
   ASSERT_TRUE(c.adjusted);
   // Right of +X (yaw negative) is +Z in tauwalk's convention: LeftOf(+X) is -Z.
   EXPECT_GT(c.heading.y(), 0.0);
@@ -56,8 +66,8 @@ TEST(ChooseSocialStep, NeverTakesADirectionThatIsNotClear) {
   const std::vector<Neighbour> others = {{{4.0, 0.0}, {-1.35, 0.0}, 0.23}};
   // Only the preferred heading and turns to the left (negative z) are clear.
   const auto left_only = [](const Vec2& d) { return d.y() <= 1e-9; };
-  const SocialChoice c = ChooseSocialStep({0, 0}, {1, 0}, 1.35, 0.23, others, DegToRad(30),
-                                          SocialConfig{}, left_only);
+  const SocialChoice c =
+      ChooseSocialStep(WalkerAtOrigin(), others, DegToRad(30), SocialConfig{}, left_only);
   ASSERT_TRUE(c.adjusted);
   EXPECT_LE(c.heading.y(), 1e-9);
 }
@@ -66,10 +76,41 @@ TEST(ChooseSocialStep, SlowsBehindAWalkerCrossingItsPath) {
   // A walker crossing from the right, about to pass in front: the cheapest answer is to let it.
   const std::vector<Neighbour> others = {{{2.0, 1.5}, {0.0, -1.35}, 0.23}};
   const auto none = [](const Vec2&) { return false; };  // no turning at all
-  const SocialChoice c = ChooseSocialStep({0, 0}, {1, 0}, 1.35, 0.23, others, DegToRad(30),
-                                          SocialConfig{}, none);
+  const SocialChoice c =
+      ChooseSocialStep(WalkerAtOrigin(), others, DegToRad(30), SocialConfig{}, none);
   ASSERT_TRUE(c.adjusted);
   EXPECT_LT(c.speed_fraction, 1.0);
+}
+
+TEST(TimeToCollisionStopping, AWalkerThatStopsShortNeverMeets) {
+  // Walking at 1 m/s toward a standing walker 3 m off (touching at 0.5 m), but stopping after 1 s.
+  EXPECT_TRUE(
+      std::isinf(TimeToCollisionStopping({3.0, 0.0}, {1.0, 0.0}, 1.0, {0.0, 0.0}, INFINITY, 0.5)));
+  // Walking on, it meets it after 2.5 s.
+  EXPECT_NEAR(TimeToCollisionStopping({3.0, 0.0}, {1.0, 0.0}, INFINITY, {0.0, 0.0}, INFINITY, 0.5),
+              2.5, 1e-12);
+}
+
+TEST(TimeToCollisionStopping, TheOtherWalksIntoOneStandingAtItsGoal) {
+  // This walker stands after 1 s, 2 m on; the other comes along the same line from 5 m at 1 m/s
+  // and touches it (0.5 m) when 2.5 m have closed: at 2.5 s.
+  EXPECT_NEAR(TimeToCollisionStopping({5.0, 0.0}, {2.0, 0.0}, 1.0, {-1.0, 0.0}, INFINITY, 0.5),
+              1.0 + 1.5, 1e-12);
+}
+
+TEST(ChooseSocialStep, StopsWhenEveryStepWouldMeetSomeone) {
+  // Someone stands 0.9 m ahead and nothing may turn: no step leaves room to stop before touching.
+  const std::vector<Neighbour> others = {{{0.9, 0.0}, {0.0, 0.0}, 0.23}};
+  const auto none = [](const Vec2&) { return false; };
+  const SocialChoice c =
+      ChooseSocialStep(WalkerAtOrigin(), others, DegToRad(30), SocialConfig{}, none);
+  EXPECT_TRUE(c.stop);
+  // Far enough off, the slowest step is safe and taken.
+  const std::vector<Neighbour> far = {{{2.2, 0.0}, {0.0, 0.0}, 0.23}};
+  const SocialChoice d =
+      ChooseSocialStep(WalkerAtOrigin(), far, DegToRad(30), SocialConfig{}, none);
+  EXPECT_FALSE(d.stop);
+  EXPECT_LT(d.speed_fraction, 1.0);
 }
 
 }  // namespace

@@ -36,6 +36,9 @@ struct BodyOverrides {
   std::optional<double> step_width;      // Lateral distance between the feet centres. [m] [>= 0]
 };
 
+// An actor has arrived once it stands this close to its goal, unless the scene says otherwise. [m]
+inline constexpr double kDefaultGoalRadiusM = 0.3;
+
 struct ActorDesc {
   std::string id;               // Unique among actors. [non-empty]
   Vec2 start = Vec2::Zero();    // [m] [world]
@@ -45,6 +48,8 @@ struct ActorDesc {
   std::vector<Vec2> waypoints;  // Visited in order before the goal. [m] [world]
   std::optional<Vec2> facing;   // Initial facing; unset: toward the first waypoint or the goal.
   double start_time = 0.0;      // When the actor starts walking. [s] [>= 0]
+  // It has arrived once its pelvis stands within this of the goal. [m] [> 0, <= 5]
+  double goal_radius = kDefaultGoalRadiusM;
   BodyOverrides body;
 };
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <span>
 
 #include "tauwalk/core/vec.h"
@@ -14,9 +15,9 @@
 namespace tauwalk::steering {
 
 struct SocialConfig {
-  double tau0_s = 3.0;           // Interaction horizon of the power law. [s] (0, 20]
-  double energy_k = 3.0;         // Scale of the interaction energy. [>= 0]
-  double max_tau_s = 8.0;        // Neighbours further off in time than this are ignored. [s] (0, 60]
+  double tau0_s = 3.0;     // Interaction horizon of the power law. [s] (0, 20]
+  double energy_k = 3.0;   // Scale of the interaction energy. [>= 0]
+  double max_tau_s = 8.0;  // Neighbours further off in time than this are ignored. [s] (0, 60]
   double neighbour_range_m = 10.0;  // Neighbours further than this are ignored. [m] (0, 100]
   // Personal space added to each body's radius when predicting contact. [m] [>= 0]
   double personal_space_m = 0.20;
@@ -26,19 +27,23 @@ struct SocialConfig {
   double slow_weight = 1.5;
   // Slowest step considered, as a fraction of the preferred speed. [fraction] (0, 1]
   double min_speed_fraction = 0.35;
-  // When even the best step would meet someone sooner than this, the walker stops and waits
-  // instead; standing, it sets off again once walking on would meet no one sooner than twice
-  // this. 0: never stops for others. Off by default: in crowds, stopping and setting off again
-  // jostles more than walking on slowly (SteerSuite's hallways: about five times the contacts).
-  // [s] [0, 10]
-  double stop_tau_s = 0.0;
+  // A step is safe when the bodies (shoulder discs, the sum of their radii grown by
+  // contact_margin_m) would not touch, at the velocities chosen and seen, before the walker could
+  // stand still: the step itself, the closing step that would stop it after that, and reaction_s
+  // more. The cheapest safe step is taken; when no step is safe the walker stops (feet together)
+  // and waits until one is.
+  double reaction_s = 0.2;         // [s] [0, 5]
+  double contact_margin_m = 0.05;  // [m] [0, 1]
 };
 
 // What a walker shows the others: where its body is and how it moves. [m] [m/s] [world]
 struct Neighbour {
   Vec2 position = Vec2::Zero();
+  // Over the rest of the step it has begun (the step is committed). [m/s]
   Vec2 velocity = Vec2::Zero();
   double radius = 0.0;  // Half the shoulder width. [m]
+  // When, from now, it will stand still at its goal; infinity while it is not heading there. [s]
+  double stands_in_s = std::numeric_limits<double>::infinity();
   bool present = true;  // False before it starts and after it has arrived: not in the way.
 };
 
@@ -47,24 +52,47 @@ struct Neighbour {
 // |p - v tau| = radius. 0 when already within it; infinity when they never meet. [s]
 double TimeToCollision(const Vec2& p, const Vec2& v, double radius);
 
+// The same for two walkers that each stand still from a time on (they reach their goals): the
+// walker moves at `own` until `own_stop_s`, the other at `other` until `other_stop_s`; infinity
+// for one that walks on. [s]
+double TimeToCollisionStopping(const Vec2& p, const Vec2& own, double own_stop_s, const Vec2& other,
+                               double other_stop_s, double radius);
+
 // The interaction energy of the power law for a time-to-collision. [>= 0]
 double InteractionEnergy(double tau_s, const SocialConfig& config);
 
 struct SocialChoice {
-  Vec2 heading{1.0, 0.0};        // Unit direction for the coming step.
-  double speed_fraction = 1.0;   // Of the preferred speed. [fraction]
-  bool adjusted = false;         // Whether any neighbour changed the preferred walk.
-  double least_tau_s = 0.0;      // Smallest time-to-collision of the choice. [s]
-  bool stop = false;             // Every step would meet someone within stop_tau_s: wait.
+  Vec2 heading{1.0, 0.0};       // Unit direction for the coming step.
+  double speed_fraction = 1.0;  // Of the preferred speed. [fraction]
+  bool adjusted = false;        // Whether any neighbour changed the preferred walk.
+  double least_tau_s = 0.0;     // Smallest time-to-collision of the choice. [s]
+  bool stop = false;            // No step is safe (SocialConfig::reaction_s): wait.
 };
 
-// Picks the step's heading and speed. `preferred` is the unit heading the walker would take
-// alone; candidates turn from it by up to `max_turn_rad` and slow down to min_speed_fraction.
-// `is_clear(direction)` tells whether a direction keeps clear of the static obstacles; directions
-// that are not are never chosen (the preferred one is kept when nothing else is clear). With no
-// neighbour within range the preferred walk is returned unchanged.
-SocialChoice ChooseSocialStep(const Vec2& position, const Vec2& preferred, double preferred_speed,
-                              double own_radius, std::span<const Neighbour> neighbours,
+// The walker choosing its step.
+struct SocialWalker {
+  Vec2 position = Vec2::Zero();  // [m] [world]
+  Vec2 preferred{1.0, 0.0};      // Unit heading it would take alone.
+  // Unit heading it faces now: the others on its right it gives way to.
+  Vec2 facing{1.0, 0.0};
+  double speed = 1.35;   // Preferred speed. [m/s] [> 0]
+  double radius = 0.23;  // Half the shoulder width. [m] [> 0]
+  // Normal step time: a step at a fraction f of the speed is shorter at the walk ratio and takes
+  // step_time_s / sqrt(f) (body.h). [s] [> 0]
+  double step_time_s = 0.53;
+  // How far the pelvis still travels in the closing step that brings it to a stand. [m] [>= 0]
+  double stop_distance_m = 0.35;
+  // How far ahead it will stand still anyway: its goal, on the last leg. [m] [> 0]
+  double stands_after_m = std::numeric_limits<double>::infinity();
+};
+
+// Picks the step's heading and speed. Candidates turn from `self.preferred` by up to
+// `max_turn_rad` and slow down to min_speed_fraction. `is_clear(direction)` tells whether a
+// direction keeps clear of the static obstacles; directions that are not are never chosen (the
+// preferred one is kept when nothing else is clear). Among the safe candidates the cheapest wins;
+// when none is safe, `stop` is set and the heading is the cheapest candidate's. With no neighbour
+// within range the preferred walk is returned unchanged.
+SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
                               double max_turn_rad, const SocialConfig& config,
                               const std::function<bool(const Vec2&)>& is_clear);
 
