@@ -202,9 +202,7 @@ steering::Neighbour Walker::View(double t) const {
   // The mean velocity over what is left of the step under way: where the step will take it.
   const double left = segment_start_.t + segment_duration_ - t;
   if (left > 1e-3) {
-    const RootKey end =
-        AdvanceRoot(segment_start_, segment_end_yaw_, segment_duration_, segment_duration_);
-    n.velocity = (end.position - root.position) / left;
+    n.velocity = (segment_end_position_ - root.position) / left;
   } else {
     n.velocity = root.speed * YawToDirection(root.yaw);
   }
@@ -228,15 +226,9 @@ void Walker::Tick(double t, double dt, std::span<const steering::Neighbour> crow
     if (t < next_look_s_) return;
     next_look_s_ = t + look_interval_s_;
     // Tries to set off as from a stance; the step planner waits on if no step is safe yet.
-    const double since = waiting_since_s_;
     footfalls_ = 0;
     phase_ = Phase::kWalking;
     PlanNextStep(t);
-    if (phase_ == Phase::kWaiting) {
-      waiting_since_s_ = since;
-    } else {
-      waited_s_ += t - since;
-    }
     return;
   }
   Perceive(t, dt);
@@ -517,6 +509,7 @@ void Walker::PlanNextStep(double t) {
   segment_duration_ = duration;
   record_.root.push_back(root);
   const RootKey end = AdvanceRoot(root, yaw, duration, duration);
+  segment_end_position_ = end.position;
 
   Footstep step;
   step.foot = swing_foot;
@@ -552,10 +545,12 @@ bool Walker::TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) cons
   const double bearing =
       std::acos(std::clamp(to_target.dot(YawToDirection(root.yaw)) / distance, -1.0, 1.0));
   if (bearing <= full) return false;
-  // The circle a walk at normal steps turns on, each step turning the most it may.
+  // The circle a walk at normal steps turns on, each step turning the most it may: a target at
+  // `bearing` lies inside it nearer than its chord 2 r sin(bearing); behind the walker (past a
+  // right angle), nearer than its diameter.
   const double turning_radius = body_.step_length / (2.0 * std::sin(0.5 * full));
-  return distance <
-         2.0 * turning_radius * std::max(std::sin(bearing), bearing > kPi / 2 ? 1.0 : 0.0);
+  const double chord = 2.0 * turning_radius * (bearing > kPi / 2 ? 1.0 : std::sin(bearing));
+  return distance < chord;
 }
 
 Vec2 Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current, const Vec2& heading) {
@@ -578,7 +573,6 @@ Vec2 Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current, const 
 
 void Walker::Wait(double t, const RootKey& root) {
   phase_ = Phase::kWaiting;
-  waiting_since_s_ = t;
   next_look_s_ = t + look_interval_s_;
   if (record_.root.empty()) record_.root.push_back(root);
 }

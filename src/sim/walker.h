@@ -93,6 +93,7 @@ class Walker {
   RootKey segment_start_;
   double segment_end_yaw_ = 0.0;
   double segment_duration_ = 0.0;
+  Vec2 segment_end_position_ = Vec2::Zero();  // Where the root segment ends, while it lasts.
   double next_footfall_s_ = 0.0;
   double pending_step_length_ = 0.0;
 
@@ -101,10 +102,8 @@ class Walker {
   int footfalls_ = 0;                 // Footfalls landed since the stance.
   int restarts_ = 0;                  // Times it set off again after stopping short of the goal.
   bool stopping_for_walker_ = false;  // The closing step under way is a stop to let someone by.
-  double waiting_since_s_ = 0.0;
-  double next_look_s_ = 0.0;      // When a waiting walker next checks whether the way is clear.
-  double look_interval_s_ = 0.0;  // How often it checks. [s]
-  double waited_s_ = 0.0;         // In all, standing for others. [s]
+  double next_look_s_ = 0.0;          // When a waiting walker next checks whether the way is clear.
+  double look_interval_s_ = 0.0;      // How often it checks. [s]
   // Stands at `root` from t until a step is safe.
   void Wait(double t, const RootKey& root);
   // `heading`, or the nearest heading to it that keeps the route's clearance from the planned

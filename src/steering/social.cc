@@ -15,7 +15,8 @@ constexpr double kShortestTauS = 0.05;
 constexpr double kWalkingSpeed = 0.3;
 // Heading offsets tried, in order (right before left, so that two walkers meeting head-on both
 // pass on the right and do not mirror each other into a dance). [deg]
-// Turns past 30 degrees are only ever open to a walker turning on the spot.
+// Turns past the per-step limit (30 degrees by default) are open only to a walker turning on the
+// spot or setting off from standing, whose limit is doubled.
 constexpr std::array<double, 15> kTurnsDeg = {0,  -5,  5,  -10, 10, -15, 15, -20,
                                               20, -30, 30, -45, 45, -60, 60};
 constexpr std::array<double, 4> kSpeedSteps = {1.0, 0.8, 0.6, 0.0};  // 0: the slowest allowed
@@ -91,11 +92,14 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       const Vec2 closing = velocity - n.velocity;
       const double contact = self.radius + n.radius + config.contact_margin_m;
       const double personal = std::max(self.radius + n.radius + config.personal_space_m, contact);
+      const double contact_tau =
+          TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s, contact);
       // Inside the other's personal space already, the energy goes by the time until the bodies
       // touch, so that the way out still costs less than the way in.
       const double tau =
-          TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s,
-                                  distance2 > personal * personal ? personal : contact);
+          distance2 > personal * personal
+              ? TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s, personal)
+              : contact_tau;
       *least_tau = std::min(*least_tau, tau);
       if (tau < config.max_tau_s) energy += InteractionEnergy(tau, config);
       // Touching already, only moving apart is safe. Otherwise the step must be safe if the other
@@ -103,16 +107,15 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       // way to, also if that one slows as much as this walker would: two walkers who both slow to
       // let the other go first would meet where they both dawdle, so one of them (the one with the
       // other on its right, as on the road) takes care of it.
-      const auto meets = [&](const Vec2& other) {
-        return TimeToCollisionStopping(p, velocity, stands_s, other, n.stands_in_s, contact) <
-               horizon;
-      };
       const bool gives_way = n.velocity.squaredNorm() > kWalkingSpeed * kWalkingSpeed &&
                              LeftOf(self.facing).dot(p) < 0.0;
       const bool unsafe =
           distance2 <= contact * contact
               ? p.dot(closing) > 0.0
-              : meets(n.velocity) || (gives_way && fraction < 1.0 && meets(fraction * n.velocity));
+              : contact_tau < horizon ||
+                    (gives_way && fraction < 1.0 &&
+                     TimeToCollisionStopping(p, velocity, stands_s, fraction * n.velocity,
+                                             n.stands_in_s, contact) < horizon);
       *safe = *safe && !unsafe;
     }
     const double turn = 1.0 - direction.dot(preferred);
@@ -126,15 +129,14 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     double least_tau = kInfinity;
     double cost = kInfinity;
   };
-  Candidate preferred_walk{preferred, 1.0};
-  bool preferred_safe = true;
-  preferred_walk.cost = score(preferred, 1.0, &preferred_walk.least_tau, &preferred_safe);
-  Candidate cheapest = preferred_walk;
-  Candidate cheapest_safe = preferred_safe ? preferred_walk : Candidate{preferred};
+  // The preferred walk itself is the first candidate (no turn, full speed).
+  Candidate cheapest{preferred};
+  Candidate cheapest_safe{preferred};
   for (const double turn_deg : kTurnsDeg) {
     const double turn = DegToRad(turn_deg);
     if (std::abs(turn) > max_turn_rad + 1e-9) continue;
-    const Vec2 direction = YawToDirection(yaw + turn);
+    // No turn is the preferred heading itself, exactly (not through its yaw).
+    const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
     if (turn_deg != 0.0 && !is_clear(direction)) continue;
     for (const double step : kSpeedSteps) {
       Candidate c{direction, step > 0.0 ? std::max(step, config.min_speed_fraction)
