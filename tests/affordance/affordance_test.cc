@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/obstacles.h"
+
 namespace tauwalk::affordance {
 namespace {
 
@@ -11,13 +13,9 @@ body::Body BodyOf(double height) { return body::MakeBody(height, 1.35).value(); 
 
 // What the actor perceives of a box `depth` deep and `height` high, 3 m ahead.
 perception::Percept PerceiveBox(const body::Body& b, double height, double depth) {
-  scene::ObstacleDesc d;
-  d.id = "box";
-  d.shape = scene::Shape::kBox;
-  d.center = {3.0 + 0.5 * depth, 0.0};
-  d.size = {depth, 2.0};
-  d.height = height;
-  const world::Obstacle o = world::MakeObstacle(d, ObstacleId(0));
+  const world::Obstacle o = world::MakeObstacle(
+      test_support::BoxObstacle("box", {3.0 + 0.5 * depth, 0.0}, {depth, 2.0}, height),
+      ObstacleId(0));
   perception::Eye now;
   now.height = b.eye_height;
   perception::Eye before = now;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "support/obstacles.h"
 #include "tauwalk/animation/clip.h"
 #include "tauwalk/animation/skeleton.h"
 #include "tauwalk/io/gltf.h"
@@ -20,23 +21,10 @@ inline scene::SceneDesc KerbsideScene() {
   scene::SceneDesc scene;
   scene.name = "kerbside";
   const auto box = [&](const char* id, Vec2 center, Vec2 size, double height, double yaw_deg) {
-    scene::ObstacleDesc o;
-    o.id = id;
-    o.shape = scene::Shape::kBox;
-    o.center = center;
-    o.size = size;
-    o.height = height;
-    o.yaw_deg = yaw_deg;
-    scene.obstacles.push_back(o);
+    scene.obstacles.push_back(test_support::BoxObstacle(id, center, size, height, yaw_deg));
   };
   const auto cylinder = [&](const char* id, Vec2 center, double radius, double height) {
-    scene::ObstacleDesc o;
-    o.id = id;
-    o.shape = scene::Shape::kCylinder;
-    o.center = center;
-    o.radius = radius;
-    o.height = height;
-    scene.obstacles.push_back(o);
+    scene.obstacles.push_back(test_support::CylinderObstacle(id, center, radius, height));
   };
   box("shop", {10, 6}, {12, 4}, 6, 0);
   cylinder("post", {6, 1.2}, 0.08, 3.5);

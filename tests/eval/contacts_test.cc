@@ -10,8 +10,8 @@ namespace tauwalk::eval {
 namespace {
 
 using sim::Foot;
-using testing::Box;
-using testing::Cylinder;
+using testing::BoxObstacle;
+using testing::CylinderObstacle;
 using testing::Key;
 using testing::MakeActor;
 using testing::MakeRun;
@@ -24,7 +24,7 @@ constexpr double kHalfWidth = testing::kAdultHalfWidthM;
 
 TEST(Contacts, FootLandingOnBoxEdge) {
   // Box x in [0.9, 1.1]; the left foot lands centred at x = 0.8, its toe reaching 0.93965.
-  const world::World world = MakeWorld({Box("box", {1.0, 0.0}, {0.2, 0.2}, 0.1)});
+  const world::World world = MakeWorld({BoxObstacle("box", {1.0, 0.0}, {0.2, 0.2}, 0.1)});
   sim::ActorRecord a = MakeActor("walker", {-0.6, 0.0}, {-0.6, 0.2});
   a.footsteps = {Swing(Foot::kLeft, 1.0, 1.4, {-0.6, 0.0}, {0.8, 0.0})};
   a.root = {Key(0.0, {-0.6, 0.1}, 0.0), Key(2.0, {-0.6, 0.1}, 0.0)};
@@ -46,7 +46,7 @@ TEST(Contacts, FootLandingOnBoxEdge) {
 TEST(Contacts, CanSmallerThanFootUnderItIsFound) {
   // A 2 cm can between the foot's centre and toe: no corner, edge midpoint or centre of the foot is
   // on it, but its centre is under the foot, 0.02 m inside its own footprint.
-  const world::World world = MakeWorld({Cylinder("can", {0.065, 0.0}, 0.02, 0.05)});
+  const world::World world = MakeWorld({CylinderObstacle("can", {0.065, 0.0}, 0.02, 0.05)});
   sim::ActorRecord a = MakeActor("walker", {0.0, 0.0}, {0.0, 0.2});
   a.root = {Key(0.5, {0.0, 0.1}, 0.0), Key(1.0, {0.0, 0.1}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -58,7 +58,7 @@ TEST(Contacts, CanSmallerThanFootUnderItIsFound) {
 
 TEST(Contacts, StandingOnBoxWithBothFeetIsOneEpisode) {
   // A 1 m mat-like box; both stance feet (z = -/+0.05) stand on it for the whole record.
-  const world::World world = MakeWorld({Box("mat", {0.0, 0.0}, {1.0, 1.0}, 0.05)});
+  const world::World world = MakeWorld({BoxObstacle("mat", {0.0, 0.0}, {1.0, 1.0}, 0.05)});
   sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, 0.0), Key(1.0, {0.0, 0.0}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -82,7 +82,7 @@ sim::ActorRecord PastLampPost() {
 }
 
 TEST(Contacts, RootPassingLampPostTouchesBody) {
-  const world::World world = MakeWorld({Cylinder("post", {2.0, 0.18}, 0.08, 3.5)});
+  const world::World world = MakeWorld({CylinderObstacle("post", {2.0, 0.18}, 0.08, 3.5)});
   sim::ActorRecord a = PastLampPost();
   a.decisions[0].obstacle = world.Find("post");
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -99,7 +99,7 @@ TEST(Contacts, RootPassingLampPostTouchesBody) {
 
 TEST(Contacts, BodyPassingPostTwiceIsTwoEpisodes) {
   // Past the post to x = 4, a second's pause turning round, and back: heading -X from t = 5.
-  const world::World world = MakeWorld({Cylinder("post", {2.0, 0.18}, 0.08, 3.5)});
+  const world::World world = MakeWorld({CylinderObstacle("post", {2.0, 0.18}, 0.08, 3.5)});
   sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, 1.0), Key(4.0, {4.0, 0.0}, 0.0), Key(5.0, {4.0, 0.0}, 1.0, kPi),
             Key(9.0, {0.0, 0.0}, 0.0, kPi)};
@@ -113,7 +113,7 @@ TEST(Contacts, BodyPassingPostTwiceIsTwoEpisodes) {
 
 TEST(Contacts, KneeHighObstacleNeverTouchesBody) {
   // A 0.4 m box right on the root path is a matter for the feet, not the body.
-  const world::World world = MakeWorld({Box("crate", {2.0, 1.0}, {0.3, 0.3}, 0.4)});
+  const world::World world = MakeWorld({BoxObstacle("crate", {2.0, 1.0}, {0.3, 0.3}, 0.4)});
   sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 1.0}, 1.0), Key(4.0, {4.0, 1.0}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -121,7 +121,7 @@ TEST(Contacts, KneeHighObstacleNeverTouchesBody) {
 }
 
 TEST(Contacts, UnknownWalkAroundObstacleIsIgnored) {
-  const world::World world = MakeWorld({Cylinder("post", {2.0, 0.18}, 0.08, 3.5)});
+  const world::World world = MakeWorld({CylinderObstacle("post", {2.0, 0.18}, 0.08, 3.5)});
   sim::ActorRecord a = PastLampPost();  // its decision names no obstacle
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
   EXPECT_EQ(m.walk_arounds, 1);

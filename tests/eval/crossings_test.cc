@@ -10,8 +10,8 @@ namespace tauwalk::eval {
 namespace {
 
 using sim::Foot;
-using testing::Box;
-using testing::Cylinder;
+using testing::BoxObstacle;
+using testing::CylinderObstacle;
 using testing::Key;
 using testing::MakeActor;
 using testing::MakeRun;
@@ -51,7 +51,7 @@ sim::ActorRecord BoxCrossing() {
 }
 
 TEST(Crossings, BoxCrossingFractionsAndClearancesFromFootsteps) {
-  const world::World world = MakeWorld({Box("kerb", {0.0, 0.0}, {0.1, 1.0}, 0.15)});
+  const world::World world = MakeWorld({BoxObstacle("kerb", {0.0, 0.0}, {0.1, 1.0}, 0.15)});
   const RunMetrics metrics = Evaluate(world, MakeRun({BoxCrossing()}));
   const ActorMetrics& m = metrics.actors[0];
   ASSERT_EQ(m.crossings.size(), 1u);
@@ -81,7 +81,7 @@ TEST(Crossings, BoxCrossingFractionsAndClearancesFromFootsteps) {
 
 TEST(Crossings, LowSwingOverCanIsCrossingWithNegativeClearance) {
   // A can (r 0.035, 0.12 m) under a normal swing -0.7 -> 0.7 with a 0.05 m apex at mid-swing.
-  const world::World world = MakeWorld({Cylinder("can", {0.0, 0.0}, 0.035, 0.12)});
+  const world::World world = MakeWorld({CylinderObstacle("can", {0.0, 0.0}, 0.035, 0.12)});
   sim::ActorRecord a = MakeActor("walker", {-0.7, 0.0}, {-0.35, 0.1});
   a.footsteps = {Swing(Foot::kLeft, 1.0, 1.4, {-0.7, 0.0}, {0.7, 0.0}, 0.05)};
   a.root = {Key(0.0, {-0.5, 0.05}, 0.5), Key(1.4, {0.2, 0.05}, 0.0)};
@@ -107,7 +107,7 @@ TEST(Crossings, LowSwingOverCanIsCrossingWithNegativeClearance) {
 
 TEST(Crossings, SwingOverLampPostIsContactNotCrossing) {
   // A lamp post is far above the knee: a swing line over it walks into it.
-  const world::World world = MakeWorld({Cylinder("post", {0.0, 0.3}, 0.08, 3.5)});
+  const world::World world = MakeWorld({CylinderObstacle("post", {0.0, 0.3}, 0.08, 3.5)});
   sim::ActorRecord a = MakeActor("walker", {-0.7, 0.3}, {-0.7, 0.4});
   a.footsteps = {Swing(Foot::kLeft, 1.0, 1.4, {-0.7, 0.3}, {0.7, 0.3}, 0.05)};
   a.root = {Key(0.0, {-0.7, -1.0}, 0.0), Key(1.4, {-0.7, -1.0}, 0.0)};  // body far away
@@ -154,7 +154,7 @@ ApproachCase Approach(double nominal, const std::vector<double>& advances) {
 }
 
 std::vector<int> AdjustedBefore(const ApproachCase& c) {
-  const world::World world = MakeWorld({Box("kerb", {c.box_x, 0.0}, {0.1, 1.0}, 0.15)});
+  const world::World world = MakeWorld({BoxObstacle("kerb", {c.box_x, 0.0}, {0.1, 1.0}, 0.15)});
   const ActorMetrics m = Evaluate(world, MakeRun({c.actor})).actors[0];
   EXPECT_EQ(m.crossings.size(), 1u);
   if (m.crossings.empty()) return {};
@@ -181,8 +181,8 @@ TEST(Crossings, AdjustedStepsBeforeKeepsOnlyTheLastEight) {
 
 TEST(Crossings, ObstaclesAreReportedInIdOrder) {
   // Two kerbs, the second in the scene crossed first.
-  const world::World world = MakeWorld(
-      {Box("far", {2.0, 0.0}, {0.1, 1.0}, 0.1), Box("near", {0.0, 0.0}, {0.1, 1.0}, 0.1)});
+  const world::World world = MakeWorld({BoxObstacle("far", {2.0, 0.0}, {0.1, 1.0}, 0.1),
+                                        BoxObstacle("near", {0.0, 0.0}, {0.1, 1.0}, 0.1)});
   sim::ActorRecord a = MakeActor("walker", {-1.0, -0.05}, {-1.0, 0.05});
   a.footsteps = {Swing(Foot::kLeft, 0.0, 0.5, {-1.0, -0.05}, {0.5, -0.05}, 0.3),
                  Swing(Foot::kRight, 0.6, 1.1, {-1.0, 0.05}, {1.2, 0.05}, 0.3),

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/obstacles.h"
 #include "tauwalk/body/body.h"
 #include "tauwalk/core/vec.h"
 #include "tauwalk/scene/scene_desc.h"
@@ -21,27 +22,8 @@ inline body::Body AdultBody() { return body::MakeBody(1.75, 1.35).value(); }
 // Half the shoulder width of that adult, the body disc: 0.259 x 1.75 / 2. [m]
 inline constexpr double kAdultHalfWidthM = 0.226625;
 
-inline scene::ObstacleDesc Box(std::string id, Vec2 center, Vec2 size, double height,
-                               double yaw_deg = 0.0) {
-  scene::ObstacleDesc o;
-  o.id = std::move(id);
-  o.shape = scene::Shape::kBox;
-  o.center = center;
-  o.size = size;
-  o.height = height;
-  o.yaw_deg = yaw_deg;
-  return o;
-}
-
-inline scene::ObstacleDesc Cylinder(std::string id, Vec2 center, double radius, double height) {
-  scene::ObstacleDesc o;
-  o.id = std::move(id);
-  o.shape = scene::Shape::kCylinder;
-  o.center = center;
-  o.radius = radius;
-  o.height = height;
-  return o;
-}
+using test_support::BoxObstacle;
+using test_support::CylinderObstacle;
 
 inline world::World MakeWorld(std::vector<scene::ObstacleDesc> obstacles) {
   scene::SceneDesc scene;

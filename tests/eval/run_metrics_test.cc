@@ -13,8 +13,8 @@ namespace tauwalk::eval {
 namespace {
 
 using sim::Foot;
-using testing::Box;
-using testing::Cylinder;
+using testing::BoxObstacle;
+using testing::CylinderObstacle;
 using testing::Key;
 using testing::MakeActor;
 using testing::MakeRun;
@@ -55,8 +55,8 @@ TEST(ContactKind, Names) {
 
 // A world with a kerb at x = 0 and a lamp post at (10, 0.18).
 world::World TwoObstacleWorld() {
-  return MakeWorld(
-      {Box("kerb", {0.0, 0.0}, {0.1, 1.0}, 0.15), Cylinder("post", {10.0, 0.18}, 0.08, 3.5)});
+  return MakeWorld({BoxObstacle("kerb", {0.0, 0.0}, {0.1, 1.0}, 0.15),
+                    CylinderObstacle("post", {10.0, 0.18}, 0.08, 3.5)});
 }
 
 // Steps over the kerb: lead fraction 0.8 with 0.15 m clearance, trail 0.35 with 0.12 m.

@@ -12,8 +12,8 @@
 namespace tauwalk::eval {
 namespace {
 
-using testing::Box;
-using testing::Cylinder;
+using testing::BoxObstacle;
+using testing::CylinderObstacle;
 using testing::Key;
 using testing::MakeActor;
 using testing::MakeRun;
@@ -119,7 +119,7 @@ TEST(SteerBench, WalkThroughTallBoxIsOneCollision) {
   // Box x in [4.5, 5.5], 1 m tall (more than 0.4 L). The disc is more than 1 mm into it once the
   // root passes x = 4.5 - 0.225625: first at the sample x = 4.3, t = 4.3; deepest (a full radius)
   // inside.
-  const world::World world = MakeWorld({Box("box", {5, 0}, {1, 1}, 1.0)});
+  const world::World world = MakeWorld({BoxObstacle("box", {5, 0}, {1, 1}, 1.0)});
   const SteerBenchActorScore a =
       ScoreSteerBench(world, MakeRun({StraightWalk("w", {0, 0}, 1.0, 10)})).actors[0];
   EXPECT_EQ(a.collisions(), 1);
@@ -136,7 +136,7 @@ TEST(SteerBench, WalkThroughTallBoxIsOneCollision) {
 
 TEST(SteerBench, WalkThroughLowCanIsNoCollision) {
   // A 0.12 m can is below 0.4 L: the actor may step over it, so it is not counted.
-  const world::World world = MakeWorld({Cylinder("can", {5, 0}, 0.035, 0.12)});
+  const world::World world = MakeWorld({CylinderObstacle("can", {5, 0}, 0.035, 0.12)});
   const SteerBenchActorScore a =
       ScoreSteerBench(world, MakeRun({StraightWalk("w", {0, 0}, 1.0, 10)})).actors[0];
   EXPECT_EQ(a.collisions(), 0);
@@ -144,8 +144,9 @@ TEST(SteerBench, WalkThroughLowCanIsNoCollision) {
 }
 
 TEST(SteerBench, OnlyObstaclesAtOrAboveTheStepOverLimitCount) {
-  const world::World world = MakeWorld({Box("low", {3, 0}, {0.2, 1}, kStepOverLimitM - 0.01),
-                                        Box("high", {6, 0}, {0.2, 1}, kStepOverLimitM + 0.01)});
+  const world::World world =
+      MakeWorld({BoxObstacle("low", {3, 0}, {0.2, 1}, kStepOverLimitM - 0.01),
+                 BoxObstacle("high", {6, 0}, {0.2, 1}, kStepOverLimitM + 0.01)});
   const sim::RunRecord run = MakeRun({StraightWalk("w", {0, 0}, 1.0, 10)});
   const SteerBenchScores s = ScoreSteerBench(world, run);
   EXPECT_DOUBLE_EQ(s.max_height_over_leg, 0.4);
@@ -160,7 +161,7 @@ TEST(SteerBench, OnlyObstaclesAtOrAboveTheStepOverLimitCount) {
 TEST(SteerBench, PostBrushedTwiceIsTwoCollisions) {
   // The same post met again after leaving it is a new unique collision, as in SteerLib: two walks
   // past it, joined by a stand well away from it.
-  const world::World world = MakeWorld({Cylinder("post", {2, 0.3}, 0.1, 3.0)});
+  const world::World world = MakeWorld({CylinderObstacle("post", {2, 0.3}, 0.1, 3.0)});
   sim::ActorRecord a = MakeActor("w", {0, 0}, {0, 0});
   // Out along +X, a turn on the spot at (4, 0) (speed 0 while the heading turns), back along -X.
   a.root = {Key(0.0, {0, 0}, 1.0), Key(4.0, {4, 0}, 0.0), Key(5.0, {4, 0}, 1.0, kPi),
@@ -221,7 +222,7 @@ TEST(SteerBench, FinishedActorIsNoLongerInTheWay) {
 TEST(SteerBench, Composite02OfHandMadeRun) {
   // "w": 1 m/s for 2 s, then 2 m/s for 1 s, brushing a 2 m post at x = 1 (root 0.2 m from its
   // edge). "s": stands for 3 s.
-  const world::World world = MakeWorld({Cylinder("post", {1, 0.3}, 0.1, 2.0)});
+  const world::World world = MakeWorld({CylinderObstacle("post", {1, 0.3}, 0.1, 2.0)});
   sim::ActorRecord w = MakeActor("w", {0, 0}, {0, 0});
   w.root = {Key(0.0, {0, 0}, 1.0), Key(2.0, {2, 0}, 2.0), Key(3.0, {4, 0}, 0.0)};
   w.goal = {4, 0};

@@ -2,19 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/obstacles.h"
+
 namespace tauwalk::gait {
 namespace {
 
 constexpr double kTolerance = 1e-9;
 
 world::Obstacle Rail(double x, double depth, double height) {
-  scene::ObstacleDesc d;
-  d.id = "rail";
-  d.shape = scene::Shape::kBox;
-  d.center = {x, 0.0};
-  d.size = {depth, 2.0};
-  d.height = height;
-  return world::MakeObstacle(d, ObstacleId(0));
+  return world::MakeObstacle(test_support::BoxObstacle("rail", {x, 0.0}, {depth, 2.0}, height),
+                             ObstacleId(0));
 }
 
 sim::Footstep Swing(double from, double to, double apex, double hold_begin, double hold_end) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/obstacles.h"
 #include "tauwalk/navigation/navmesh.h"
 #include "tauwalk/scene/scene_desc.h"
 #include "tauwalk/world/obstacle.h"
@@ -17,29 +18,15 @@
 
 namespace tauwalk::navigation::test_util {
 
+// Tall enough to be planned around whatever its footprint, unless `planned` says otherwise.
 inline scene::ObstacleDesc Box(std::string id, Vec2 center, Vec2 size, double yaw_deg = 0.0,
                                std::optional<bool> planned = std::nullopt) {
-  scene::ObstacleDesc d;
-  d.id = std::move(id);
-  d.shape = scene::Shape::kBox;
-  d.center = center;
-  d.size = size;
-  d.height = 3.0;
-  d.yaw_deg = yaw_deg;
-  d.planned = planned;
-  return d;
+  return test_support::BoxObstacle(std::move(id), center, size, 3.0, yaw_deg, planned);
 }
 
 inline scene::ObstacleDesc Disc(std::string id, Vec2 center, double radius,
                                 std::optional<bool> planned = std::nullopt) {
-  scene::ObstacleDesc d;
-  d.id = std::move(id);
-  d.shape = scene::Shape::kCylinder;
-  d.center = center;
-  d.radius = radius;
-  d.height = 1.0;
-  d.planned = planned;
-  return d;
+  return test_support::CylinderObstacle(std::move(id), center, radius, 1.0, planned);
 }
 
 // A wall from `a` to `b` (its centre line), `thickness` thick: a planned box.

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "support/obstacles.h"
+
 namespace tauwalk::perception {
 namespace {
 
@@ -13,24 +15,13 @@ constexpr double kDt = 1.0 / 60.0;
 constexpr double kEyeHeight = 1.638;  // 0.936 x 1.75 m
 
 world::Obstacle Box(Vec2 center, Vec2 size, double height, double yaw_deg = 0.0) {
-  scene::ObstacleDesc d;
-  d.id = "box";
-  d.shape = scene::Shape::kBox;
-  d.center = center;
-  d.size = size;
-  d.height = height;
-  d.yaw_deg = yaw_deg;
-  return world::MakeObstacle(d, ObstacleId(0));
+  return world::MakeObstacle(test_support::BoxObstacle("box", center, size, height, yaw_deg),
+                             ObstacleId(0));
 }
 
 world::Obstacle Cylinder(Vec2 center, double radius, double height) {
-  scene::ObstacleDesc d;
-  d.id = "cylinder";
-  d.shape = scene::Shape::kCylinder;
-  d.center = center;
-  d.radius = radius;
-  d.height = height;
-  return world::MakeObstacle(d, ObstacleId(0));
+  return world::MakeObstacle(test_support::CylinderObstacle("cylinder", center, radius, height),
+                             ObstacleId(0));
 }
 
 Eye EyeAt(Vec2 position, Vec2 heading = {1.0, 0.0}) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "support/obstacles.h"
+
 namespace tauwalk::steering {
 namespace {
 
@@ -17,13 +19,7 @@ struct Fixture {
 
 Fixture PostAt(Vec2 center, double radius = 0.1, double height = 3.0) {
   Fixture f;
-  scene::ObstacleDesc d;
-  d.id = "post";
-  d.shape = scene::Shape::kCylinder;
-  d.center = center;
-  d.radius = radius;
-  d.height = height;
-  f.scene.obstacles.push_back(d);
+  f.scene.obstacles.push_back(test_support::CylinderObstacle("post", center, radius, height));
   return f;
 }
 
@@ -94,13 +90,7 @@ TEST(SteeringTest, LowObstaclesNeedOnlyTheFeetClear) {
 TEST(SteeringTest, ReportsWhenNoDirectionIsClear) {
   // A wall across the whole field.
   Fixture f;
-  scene::ObstacleDesc d;
-  d.id = "wall";
-  d.shape = scene::Shape::kBox;
-  d.center = {1.0, 0.0};
-  d.size = {0.2, 60.0};
-  d.height = 3.0;
-  f.scene.obstacles.push_back(d);
+  f.scene.obstacles.push_back(test_support::BoxObstacle("wall", {1.0, 0.0}, {0.2, 60.0}, 3.0));
   f.config.max_deviation_deg = 80.0;  // turning back is not considered
   const world::World world(f.scene);
   bool clear = true;

@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/obstacles.h"
+
 namespace tauwalk::world {
 namespace {
 
@@ -18,24 +20,11 @@ constexpr int kRandomObstacles = 500;
 constexpr int kRandomQueries = 400;
 
 scene::ObstacleDesc BoxDesc(std::string id, Vec2 center, Vec2 size, double yaw_deg = 0.0) {
-  scene::ObstacleDesc d;
-  d.id = std::move(id);
-  d.shape = scene::Shape::kBox;
-  d.center = center;
-  d.size = size;
-  d.yaw_deg = yaw_deg;
-  d.height = 1.0;
-  return d;
+  return test_support::BoxObstacle(std::move(id), center, size, 1.0, yaw_deg);
 }
 
 scene::ObstacleDesc DiscDesc(std::string id, Vec2 center, double radius) {
-  scene::ObstacleDesc d;
-  d.id = std::move(id);
-  d.shape = scene::Shape::kCylinder;
-  d.center = center;
-  d.radius = radius;
-  d.height = 1.0;
-  return d;
+  return test_support::CylinderObstacle(std::move(id), center, radius, 1.0);
 }
 
 // The kerbside scene of DESIGN.md.
