@@ -1,6 +1,7 @@
 #include "tauwalk/eval/steerbench.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -298,28 +299,28 @@ SteerBenchMean MeanOf(const std::vector<SteerBenchActorScore>& actors) {
   SteerBenchMean mean;
   mean.actors = static_cast<int>(actors.size());
   if (actors.empty()) return mean;
+  // The motion figures averaged (composite02 is worked out from the means below).
+  constexpr std::array<double SteerBenchMotion::*, 9> kAveraged = {
+      &SteerBenchMotion::time_s,
+      &SteerBenchMotion::distance_m,
+      &SteerBenchMotion::length_ratio,
+      &SteerBenchMotion::effort_j_per_kg,
+      &SteerBenchMotion::kinetic_energy_sum,
+      &SteerBenchMotion::acceleration_sum,
+      &SteerBenchMotion::total_acceleration_mps,
+      &SteerBenchMotion::speed_change_mps,
+      &SteerBenchMotion::degrees_turned_deg};
   for (const SteerBenchActorScore& a : actors) {
     mean.collisions += a.collisions();
     mean.obstacle_collisions += a.obstacle_collisions;
     mean.actor_collisions += a.actor_collisions;
-    mean.time_s += a.time_s;
-    mean.distance_m += a.distance_m;
-    mean.length_ratio += a.length_ratio;
-    mean.effort_j_per_kg += a.effort_j_per_kg;
-    mean.kinetic_energy_sum += a.kinetic_energy_sum;
-    mean.acceleration_sum += a.acceleration_sum;
-    mean.total_acceleration_mps += a.total_acceleration_mps;
-    mean.speed_change_mps += a.speed_change_mps;
-    mean.degrees_turned_deg += a.degrees_turned_deg;
+    for (double SteerBenchMotion::*figure : kAveraged) mean.*figure += a.*figure;
   }
   const double n = static_cast<double>(actors.size());
-  for (double* figure :
-       {&mean.collisions, &mean.obstacle_collisions, &mean.actor_collisions, &mean.time_s,
-        &mean.distance_m, &mean.length_ratio, &mean.effort_j_per_kg, &mean.kinetic_energy_sum,
-        &mean.acceleration_sum, &mean.total_acceleration_mps, &mean.speed_change_mps,
-        &mean.degrees_turned_deg}) {
-    *figure /= n;
-  }
+  mean.collisions /= n;
+  mean.obstacle_collisions /= n;
+  mean.actor_collisions /= n;
+  for (double SteerBenchMotion::*figure : kAveraged) mean.*figure /= n;
   // SteerLib's total score: the weights applied to the means (the mean of the actors' scores).
   mean.composite02 =
       Composite02(mean.collisions, mean.time_s, mean.kinetic_energy_sum, mean.acceleration_sum);

@@ -145,6 +145,19 @@ Json SteerBenchCollisionJson(const eval::SteerBenchCollision& collision) {
   return json;
 }
 
+// The motion figures after time and distance, in the order of the format (an actor's reference
+// path comes between).
+void AddMotionScores(const eval::SteerBenchMotion& m, Json& json) {
+  json["length_ratio"] = Number(m.length_ratio);
+  json["effort_j_per_kg"] = Number(m.effort_j_per_kg);
+  json["kinetic_energy_sum"] = Number(m.kinetic_energy_sum);
+  json["acceleration_sum"] = Number(m.acceleration_sum);
+  json["total_acceleration_mps"] = Number(m.total_acceleration_mps);
+  json["speed_change_mps"] = Number(m.speed_change_mps);
+  json["degrees_turned_deg"] = Number(m.degrees_turned_deg);
+  json["composite02"] = Number(m.composite02);
+}
+
 Json SteerBenchActorJson(const eval::SteerBenchActorScore& a) {
   Json events = Json::array();
   for (const eval::SteerBenchCollision& c : a.collision_events) {
@@ -160,14 +173,7 @@ Json SteerBenchActorJson(const eval::SteerBenchActorScore& a) {
   json["distance_m"] = Number(a.distance_m);
   json["reference"] = eval::ReferencePathName(a.reference);
   json["reference_length_m"] = Number(a.reference_length_m);
-  json["length_ratio"] = Number(a.length_ratio);
-  json["effort_j_per_kg"] = Number(a.effort_j_per_kg);
-  json["kinetic_energy_sum"] = Number(a.kinetic_energy_sum);
-  json["acceleration_sum"] = Number(a.acceleration_sum);
-  json["total_acceleration_mps"] = Number(a.total_acceleration_mps);
-  json["speed_change_mps"] = Number(a.speed_change_mps);
-  json["degrees_turned_deg"] = Number(a.degrees_turned_deg);
-  json["composite02"] = Number(a.composite02);
+  AddMotionScores(a, json);
   json["collision_events"] = std::move(events);
   return json;
 }
@@ -180,14 +186,7 @@ Json SteerBenchMeanJson(const eval::SteerBenchMean& m) {
   json["actor_collisions"] = Number(m.actor_collisions);
   json["time_s"] = Number(m.time_s);
   json["distance_m"] = Number(m.distance_m);
-  json["length_ratio"] = Number(m.length_ratio);
-  json["effort_j_per_kg"] = Number(m.effort_j_per_kg);
-  json["kinetic_energy_sum"] = Number(m.kinetic_energy_sum);
-  json["acceleration_sum"] = Number(m.acceleration_sum);
-  json["total_acceleration_mps"] = Number(m.total_acceleration_mps);
-  json["speed_change_mps"] = Number(m.speed_change_mps);
-  json["degrees_turned_deg"] = Number(m.degrees_turned_deg);
-  json["composite02"] = Number(m.composite02);
+  AddMotionScores(m, json);
   return json;
 }
 
@@ -195,7 +194,8 @@ Json SteerBenchMeanJson(const eval::SteerBenchMean& m) {
 // per actor.
 Json SteerBenchJson(const eval::SteerBenchScores& scores) {
   Json actors = Json::array();
-  for (const eval::SteerBenchActorScore& a : scores.actors) actors.push_back(SteerBenchActorJson(a));
+  for (const eval::SteerBenchActorScore& a : scores.actors)
+    actors.push_back(SteerBenchActorJson(a));
   Json json = Json::object();
   json["sample_rate_hz"] = Number(eval::kSteerBenchSampleRateHz);
   json["obstacle_min_height_over_leg"] = Number(scores.max_height_over_leg);

@@ -124,16 +124,10 @@ struct SteerBenchCollision {
   double depth_m = 0.0;  // Deepest penetration while it lasted. [m]
 };
 
-struct SteerBenchActorScore {
-  std::string id;
-  double body_radius_m = 0.0;  // The body disc: half the shoulder width. [m]
-  int obstacle_collisions = 0;
-  int actor_collisions = 0;
-  int collisions() const { return obstacle_collisions + actor_collisions; }
-  double time_s = 0.0;      // [s]
-  double distance_m = 0.0;  // [m]
-  ReferencePath reference = ReferencePath::kStraightLine;
-  double reference_length_m = 0.0;      // [m]
+// The figures of the motion: an actor's, or their mean over the run.
+struct SteerBenchMotion {
+  double time_s = 0.0;                  // [s]
+  double distance_m = 0.0;              // [m]
   double length_ratio = 0.0;            // distance / reference; 0 when the reference is 0.
   double effort_j_per_kg = 0.0;         // [J/kg]
   double kinetic_energy_sum = 0.0;      // [m^2/s^2, summed over frames]
@@ -142,25 +136,25 @@ struct SteerBenchActorScore {
   double speed_change_mps = 0.0;        // [m/s]
   double degrees_turned_deg = 0.0;      // [deg]
   double composite02 = 0.0;
+};
+
+struct SteerBenchActorScore : SteerBenchMotion {
+  std::string id;
+  double body_radius_m = 0.0;  // The body disc: half the shoulder width. [m]
+  int obstacle_collisions = 0;
+  int actor_collisions = 0;
+  int collisions() const { return obstacle_collisions + actor_collisions; }
+  ReferencePath reference = ReferencePath::kStraightLine;
+  double reference_length_m = 0.0;                    // [m]
   std::vector<SteerBenchCollision> collision_events;  // By time, then kind, then object.
 };
 
 // Means over the actors (all 0 for a run without actors).
-struct SteerBenchMean {
+struct SteerBenchMean : SteerBenchMotion {
   int actors = 0;
   double collisions = 0.0;
   double obstacle_collisions = 0.0;
   double actor_collisions = 0.0;
-  double time_s = 0.0;
-  double distance_m = 0.0;
-  double length_ratio = 0.0;
-  double effort_j_per_kg = 0.0;
-  double kinetic_energy_sum = 0.0;
-  double acceleration_sum = 0.0;
-  double total_acceleration_mps = 0.0;
-  double speed_change_mps = 0.0;
-  double degrees_turned_deg = 0.0;
-  double composite02 = 0.0;
 };
 
 struct SteerBenchScores {
