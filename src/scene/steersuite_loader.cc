@@ -478,11 +478,19 @@ class CaseReader {
     // SteerSuite y is up and the ground is x, z: the footprint is [xmin, xmax] × [zmin, zmax] and
     // the top ymax. A raised box (ymin > 0) is taken down to the ground: tauwalk obstacles stand on
     // it (nothing in the public cases is raised).
+    AddBox(e, {0.5 * (b->xmin + b->xmax), 0.5 * (b->zmin + b->zmax)},
+           {b->xmax - b->xmin, b->zmax - b->zmin}, b->ymax, 0.0, spec);
+  }
+
+  // A box standing on the ground: `size` along its own x and z, turned by `yaw_deg`.
+  static void AddBox(const XMLElement* e, Vec2 center, Vec2 size, double height, double yaw_deg,
+                     CaseSpec* spec) {
     ObstacleDesc box;
     box.shape = Shape::kBox;
-    box.center = {0.5 * (b->xmin + b->xmax), 0.5 * (b->zmin + b->zmax)};
-    box.size = {b->xmax - b->xmin, b->zmax - b->zmin};
-    box.height = b->ymax;
+    box.center = center;
+    box.size = size;
+    box.height = height;
+    box.yaw_deg = yaw_deg;
     spec->obstacles.push_back({e, box, std::nullopt});
   }
 
@@ -510,13 +518,7 @@ class CaseReader {
     //   x' = x·cos θ + z·sin θ,  z' = z·cos θ − x·sin θ,
     // which takes +X to (cos θ, −sin θ): right-handed about +Y, +X turning toward −Z, exactly
     // tauwalk's yaw (RotateByYaw). So yaw_deg = thetaY, sign and all.
-    ObstacleDesc box;
-    box.shape = Shape::kBox;
-    box.center = {position->x, position->z};
-    box.size = {size->x, size->z};
-    box.height = top;
-    box.yaw_deg = *theta;
-    spec->obstacles.push_back({e, box, std::nullopt});
+    AddBox(e, {position->x, position->z}, {size->x, size->z}, top, *theta, spec);
   }
 
   void ReadCircle(const XMLElement* e, CaseSpec* spec) {
