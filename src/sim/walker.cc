@@ -33,6 +33,9 @@ constexpr double kTurnSlowing = 0.2;
 // all set off at the same instant into the same gap. [s]
 constexpr double kWaitLookS = 0.2;
 constexpr double kWaitLookSpread = 0.25;
+// A walker that has stood this long for others, with no safe step toward its goal, takes any safe
+// way. [s]
+constexpr double kWayOutAfterS = 1.0;
 // How far along the route the walker heads for. [m]
 constexpr double kRouteLookAheadM = 0.8;
 // A route corner the walker is past, on the way to the next, counts as passed within this. [m]
@@ -42,14 +45,20 @@ constexpr int kMaxRestarts = 5;
 // Landing foot centre ahead of the pelvis at heel strike, in normal steps.
 constexpr double kLandingReachSteps = 0.5;
 
-// A number in [0, 1) from the actor's id (FNV-1a): the same for the same id, whatever the actor
-// order.
+// A number in [0, 1) from the actor's id: the same for the same id, whatever the actor order.
+// FNV-1a over the characters, then MurmurHash3's 64-bit finaliser: FNV alone leaves ids that differ
+// only in their last character ("agent_0", "agent_1") within 2^-20 of each other in the high bits.
 double IdFraction(const std::string& id) {
   std::uint64_t h = 14695981039346656037ULL;
   for (const char c : id) {
     h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ULL;
   }
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdULL;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ULL;
+  h ^= h >> 33;
   return static_cast<double>(h >> 11) / 9007199254740992.0;  // 2^53
 }
 
@@ -99,7 +108,7 @@ Vec2 Walker::Target(const Vec2& position) const {
   // never looks past a scene waypoint, which must be visited, or past the destination.
   // On the last leg (or a route of one line) the walker heads for the destination itself.
   if (TargetIsGoal()) return destination_;
-  const std::vector<Vec2>& c = record_.route;
+  const std::vector<Vec2>& c = route_;
   std::size_t k = next_waypoint_;  // the segment c[k] -> c[k + 1]
   if (c.size() < 2 || k + 1 >= c.size()) return destination_;
   Vec2 a = c[k];
@@ -152,10 +161,40 @@ void Walker::PlanRoute() {
   }
   record_.route = corners;
   destination_ = corners.back();
-  const std::size_t end = corners.size() > 1 ? corners.size() - 1 : 1;
-  waypoints_.assign(corners.begin() + 1, corners.begin() + static_cast<std::ptrdiff_t>(end));
+  Follow(std::move(corners), scene_waypoint);
+}
+
+void Walker::Follow(std::vector<Vec2> corners, const std::vector<bool>& scene_waypoint) {
+  route_ = std::move(corners);
+  const std::size_t end = route_.size() > 1 ? route_.size() - 1 : 1;
+  waypoints_.assign(route_.begin() + 1, route_.begin() + static_cast<std::ptrdiff_t>(end));
   is_scene_waypoint_.assign(scene_waypoint.begin() + 1,
                             scene_waypoint.begin() + static_cast<std::ptrdiff_t>(end));
+  next_waypoint_ = 0;
+}
+
+void Walker::ReplanFrom(const Vec2& from) {
+  if (navmesh_ == nullptr || unreachable_) return;
+  std::size_t stop = next_waypoint_;
+  while (stop < waypoints_.size() && !is_scene_waypoint_[stop]) ++stop;
+  const Vec2 target = stop < waypoints_.size() ? waypoints_[stop] : destination_;
+  const Result<navigation::Route> route = navmesh_->FindRoute(from, target);
+  if (!route.ok() || !route.value().reaches_goal) return;  // The old route stands.
+  std::vector<Vec2> corners = {from};
+  std::vector<bool> scene_waypoint = {false};
+  const std::vector<Vec2>& found = route.value().corners;
+  for (std::size_t i = 1; i + 1 < found.size(); ++i) {
+    corners.push_back(found[i]);
+    scene_waypoint.push_back(false);
+  }
+  // The stop itself, exactly as before, then the rest of the old route.
+  for (std::size_t i = stop; i < waypoints_.size(); ++i) {
+    corners.push_back(waypoints_[i]);
+    scene_waypoint.push_back(is_scene_waypoint_[i]);
+  }
+  corners.push_back(destination_);
+  scene_waypoint.push_back(true);
+  Follow(std::move(corners), scene_waypoint);
 }
 
 double Walker::FeetCorridorHalfWidth() const {
@@ -208,6 +247,16 @@ steering::Neighbour Walker::View(double t) const {
   }
   if (TargetIsGoal() && root.speed > 1e-6) {
     n.stands_in_s = (destination_ - root.position).norm() / root.speed;
+  }
+  const double step_left = std::max(left, 0.0);
+  n.stopping[0] = steering::Leg{n.velocity, step_left};
+  if (phase_ == Phase::kClosingStep || phase_ == Phase::kWaiting) {
+    n.stopping[1] = steering::Leg{Vec2::Zero(), step_left};
+  } else {
+    // The closing step carries the pelvis on over the half step the leading foot is ahead.
+    const double closing_speed = kLandingReachSteps * body_.step_length / body_.step_time;
+    n.stopping[1] = steering::Leg{closing_speed * YawToDirection(segment_end_yaw_),
+                                  step_left + body_.step_time};
   }
   return n;
 }
@@ -335,6 +384,10 @@ void Walker::OnFootfall(double t) {
                           : EndReason::kBlocked);
     return;
   }
+  if (off_route_) {
+    off_route_ = false;
+    ReplanFrom(RootAtTime(t).position);
+  }
   PlanNextStep(t);
 }
 
@@ -384,7 +437,17 @@ void Walker::PlanNextStep(double t) {
   steer_ = config_.steering;
   const bool turn_on_the_spot = phase_ == Phase::kWalking && TargetIsBeyondTurn(root, to_target);
   if (turn_on_the_spot || footfalls_ == 0) steer_.max_turn_per_step_deg *= 2.0;
-  if (phase_ == Phase::kWalking && to_target.norm() > 1e-6) {
+  const double most = DegToRad(steer_.max_turn_per_step_deg);
+  // Standing with the way on (or the way out from others) further round than a first step turns:
+  // the feet turn the walker on the spot first, a closing step at a time.
+  const Vec2 way = way_out_.value_or(to_target);
+  const double off_way = way.norm() > 1e-6 ? WrapAngle(DirectionToYaw(way) - root.yaw) : 0.0;
+  if (phase_ == Phase::kWalking && footfalls_ == 0 && std::abs(off_way) > most) {
+    blocked = true;
+    stopping_for_walker_ = true;
+    heading = YawToDirection(root.yaw + std::clamp(off_way, -most, most));
+  }
+  if (phase_ == Phase::kWalking && !blocked && to_target.norm() > 1e-6) {
     bool clear = true;
     heading = steering::ChooseHeading(world_, avoid_, root.position, current, to_target,
                                       std::min(ahead, kSteeringLookAheadM), body_, steer_, &clear,
@@ -412,21 +475,47 @@ void Walker::PlanNextStep(double t) {
   // and turns for others: the step's heading must keep the route's clearance from them too. Done
   // before the others are considered, whose choice then only turns to headings that are clear.
   if (phase_ == Phase::kWalking && !blocked && navmesh_ != nullptr) {
-    heading = KeepClearOfPlanned(root, current, heading);
+    const std::optional<Vec2> kept = KeepClearOfPlanned(root, current, heading);
+    if (kept) {
+      heading = *kept;
+    } else if (footfalls_ > 0) {
+      // Walking on would meet a wall (turned away from the route for others, say): stand, and
+      // turn on the spot to where the way goes on.
+      blocked = true;
+      stopping_for_walker_ = true;
+      heading = current;
+    }
   }
   // Other walkers: the step turns or shortens to keep clear of them, unless a crossing is being
   // timed (its steps are fixed by the obstacle) or the walk is starting or ending.
   double speed_fraction = 1.0;
   if (phase_ == Phase::kWalking && !blocked && hurdles_.empty() && !lock_) {
-    const steering::SocialChoice social = AvoidWalkers(root, heading);
+    steering::SocialChoice social = AvoidWalkers(root, way_out_.value_or(heading), false);
+    Vec2 wanted = to_target.norm() > 1e-6 ? Vec2(to_target.normalized()) : current;
+    if (social.stop) way_out_.reset();  // The way out closed too: look afresh.
+    // Stood too long with no step safe toward the goal (others standing around it, as in a knot
+    // where each waits for the next): any safe way will do, turning on the spot to take it; the
+    // route is planned again from where it leads.
+    if (social.stop && footfalls_ == 0 && waiting_since_s_ >= 0.0 &&
+        t - waiting_since_s_ >= kWayOutAfterS) {
+      const steering::SocialChoice way_out = AvoidWalkers(root, heading, true);
+      if (!way_out.stop) {
+        off_route_ = true;
+        if (way_out.heading.dot(current) >= std::cos(most) - 1e-9) {
+          social = way_out;
+        } else {
+          way_out_ = way_out.heading;
+          wanted = way_out.heading;
+        }
+      }
+    }
     heading = social.heading;
     speed_fraction = social.speed_fraction;
     // No step is safe from the others: stop (feet together) and let them by; standing, stay.
     if (social.stop) {
-      const Vec2 wanted = to_target.norm() > 1e-6 ? Vec2(to_target.normalized()) : current;
       const double off = WrapAngle(DirectionToYaw(wanted) - root.yaw);
-      const double most = DegToRad(steer_.max_turn_per_step_deg);
       if (footfalls_ == 0 && std::abs(off) <= DegToRad(config_.steering.max_turn_per_step_deg)) {
+        if (waiting_since_s_ < 0.0) waiting_since_s_ = t;
         Wait(t, root);
         return;
       }
@@ -435,6 +524,7 @@ void Walker::PlanNextStep(double t) {
       // one step when it opens.
       blocked = true;
       stopping_for_walker_ = true;
+      if (waiting_since_s_ < 0.0) waiting_since_s_ = t;
       heading = footfalls_ == 0 ? YawToDirection(root.yaw + std::clamp(off, -most, most)) : current;
     }
     // Sharp turns are taken with shorter steps.
@@ -476,7 +566,8 @@ void Walker::PlanNextStep(double t) {
     explicit_landing = true;
     land_along = foot_along;
     duration = body_.step_time;
-    speed = std::max(0.0, foot_along) / duration;
+    // Standing already, the feet turn the walker where it stands.
+    speed = footfalls_ == 0 ? 0.0 : std::max(0.0, foot_along) / duration;
     step_length = 0.0;
   } else if (goal_is_close) {
     // The last step lands a foot level with the goal.
@@ -503,6 +594,10 @@ void Walker::PlanNextStep(double t) {
     duration = step_length / v;
   }
 
+  if (phase_ != Phase::kClosingStep) {  // Walking on: the wait is over.
+    waiting_since_s_ = -1.0;
+    way_out_.reset();
+  }
   root.speed = speed;
   segment_start_ = root;
   segment_end_yaw_ = yaw;
@@ -553,8 +648,10 @@ bool Walker::TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) cons
   return distance < chord;
 }
 
-Vec2 Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current, const Vec2& heading) {
-  const double look_ahead = body_.step_length;
+std::optional<Vec2> Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current,
+                                               const Vec2& heading) {
+  // The coming step, and the closing step that may have to follow it.
+  const double look_ahead = (1.0 + kLandingReachSteps) * body_.step_length;
   world_.QueryDisc(root.position, look_ahead + body_.half_width() + config_.route_clearance_m + 1.0,
                    planned_ids_);
   std::erase_if(planned_ids_, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
@@ -568,7 +665,13 @@ Vec2 Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current, const 
   route.max_turn_per_step_deg = steer_.max_turn_per_step_deg;
   const Vec2 kept = steering::ChooseHeading(world_, planned_ids_, root.position, current, heading,
                                             look_ahead, body_, route, &clear);
-  return clear ? kept : heading;
+  if (clear) return kept;
+  // Closer in than the route keeps (squeezed there by others): any heading the body fits by.
+  route.side_clearance_m = 0.0;
+  const Vec2 squeezed = steering::ChooseHeading(world_, planned_ids_, root.position, current,
+                                                heading, look_ahead, body_, route, &clear);
+  if (clear) return squeezed;
+  return std::nullopt;
 }
 
 void Walker::Wait(double t, const RootKey& root) {
@@ -577,7 +680,8 @@ void Walker::Wait(double t, const RootKey& root) {
   if (record_.root.empty()) record_.root.push_back(root);
 }
 
-steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& heading) {
+steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& heading,
+                                            bool any_way) {
   neighbours_.clear();
   const double range2 = config_.social.neighbour_range_m * config_.social.neighbour_range_m;
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
@@ -606,7 +710,7 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
     std::erase_if(scratch_ids_, [&](ObstacleId id) { return world_.obstacle(id).planned; });
   }
   const Vec2 current = YawToDirection(root.yaw);
-  const double max_turn = DegToRad(steer_.max_turn_per_step_deg);
+  const double max_turn = any_way ? kPi : DegToRad(steer_.max_turn_per_step_deg);
   const auto is_clear = [&](const Vec2& direction) {
     return direction.dot(current) >= std::cos(max_turn) - 1e-9 &&
            steering::PathIsClear(world_, scratch_ids_, root.position, direction, look_ahead, body_,

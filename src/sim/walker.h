@@ -56,7 +56,9 @@ class Walker {
   void OnFootfall(double t);
   void PlanNextStep(double t);
   // The heading and speed fraction of the coming step with the other walkers in view.
-  steering::SocialChoice AvoidWalkers(const RootKey& root, const Vec2& heading);
+  // With `any_way`, every heading is a candidate, not only those a step can turn to: a walker
+  // that has stood too long looks for a way out, turning on the spot to take it.
+  steering::SocialChoice AvoidWalkers(const RootKey& root, const Vec2& heading, bool any_way);
   double ChooseStepLength(double t, const RootKey& root, const Vec2& heading, double foot_along);
   void CollectHurdles(double t, const RootKey& root, const Vec2& heading, double foot_along);
   Lock MakeLock(ObstacleId obstacle, int lead_landing, const world::Interval& lateral) const;
@@ -71,6 +73,11 @@ class Walker {
   Vec2 Target(const Vec2& position) const;
   // The route from the start through the waypoints to the goal, as corners to head for.
   void PlanRoute();
+  // Plans the leg to the next scene waypoint (or the destination) again from `from`, once others
+  // have pushed the walker off its route; the route planned at the start stays in the record.
+  void ReplanFrom(const Vec2& from);
+  // Follows `corners` (start first, destination last) from its first corner on.
+  void Follow(std::vector<Vec2> corners, const std::vector<bool>& scene_waypoint);
   bool TargetIsGoal() const { return next_waypoint_ >= waypoints_.size(); }
 
   const world::World& world_;
@@ -81,6 +88,7 @@ class Walker {
   const navigation::NavMesh* navmesh_ = nullptr;
   // The steering clearances kept from planned obstacles: the route's, not the walk-around's.
   steering::SteeringConfig along_route_;
+  std::vector<Vec2> route_;      // The route followed: its start, its corners, the destination.
   std::vector<Vec2> waypoints_;  // Route corners still to pass, in order, before destination_.
   std::vector<bool> is_scene_waypoint_;  // Per entry of waypoints_: a scene waypoint, not a corner.
   Vec2 destination_ = Vec2::Zero();      // The goal, or the closest reachable point to it.
@@ -104,11 +112,16 @@ class Walker {
   bool stopping_for_walker_ = false;  // The closing step under way is a stop to let someone by.
   double next_look_s_ = 0.0;          // When a waiting walker next checks whether the way is clear.
   double look_interval_s_ = 0.0;      // How often it checks. [s]
+  double waiting_since_s_ = -1.0;     // When the present wait began; < 0 while walking. [s]
+  bool off_route_ = false;            // Took a way out from others: plan the route again.
+  std::optional<Vec2> way_out_;       // The way out being turned to, while it stays safe.
   // Stands at `root` from t until a step is safe.
   void Wait(double t, const RootKey& root);
-  // `heading`, or the nearest heading to it that keeps the route's clearance from the planned
-  // obstacles for the coming step.
-  Vec2 KeepClearOfPlanned(const RootKey& root, const Vec2& current, const Vec2& heading);
+  // `heading`, or the nearest heading to it within the step's turn that keeps the route's
+  // clearance from the planned obstacles for the coming step (or, failing that, keeps the body
+  // clear of them); none when no heading does.
+  std::optional<Vec2> KeepClearOfPlanned(const RootKey& root, const Vec2& current,
+                                         const Vec2& heading);
   // Whether the target lies inside the circle the walk turns on (turning on the spot is needed).
   bool TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) const;
   // The steering of the coming step: the configured one, with the turn limit doubled when turning

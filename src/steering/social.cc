@@ -17,8 +17,11 @@ constexpr double kWalkingSpeed = 0.3;
 // pass on the right and do not mirror each other into a dance). [deg]
 // Turns past the per-step limit (30 degrees by default) are open only to a walker turning on the
 // spot or setting off from standing, whose limit is doubled.
-constexpr std::array<double, 15> kTurnsDeg = {0,  -5,  5,  -10, 10, -15, 15, -20,
-                                              20, -30, 30, -45, 45, -60, 60};
+// Past that, the wide turns are for a walker looking for any way out of a knot of others, which it
+// turns on the spot to take.
+constexpr std::array<double, 22> kTurnsDeg = {0,  -5,   5,   -10,  10,  -15, 15, -20,
+                                              20, -30,  30,  -45,  45,  -60, 60, -90,
+                                              90, -120, 120, -150, 150, 180};
 constexpr std::array<double, 4> kSpeedSteps = {1.0, 0.8, 0.6, 0.0};  // 0: the slowest allowed
 
 }  // namespace
@@ -34,21 +37,35 @@ double TimeToCollision(const Vec2& p, const Vec2& v, double radius) {
   return c / (b + std::sqrt(discriminant));   // the smaller root, without cancellation
 }
 
+double TimeToContact(const Vec2& p, std::span<const Leg> own, std::span<const Leg> other,
+                     double radius) {
+  // Constant relative velocity between consecutive ends of either walker's legs.
+  Vec2 at = p;
+  double t = 0.0;
+  std::size_t i = 0;
+  std::size_t j = 0;
+  while (true) {
+    const Vec2 own_v = i < own.size() ? own[i].velocity : Vec2::Zero();
+    const Vec2 other_v = j < other.size() ? other[j].velocity : Vec2::Zero();
+    const double own_end = i < own.size() ? own[i].until_s : kInfinity;
+    const double other_end = j < other.size() ? other[j].until_s : kInfinity;
+    const double end = std::min(own_end, other_end);
+    const Vec2 closing = own_v - other_v;
+    const double tau = TimeToCollision(at, closing, radius);
+    if (t + tau <= end) return t + tau;
+    if (!std::isfinite(end)) return kInfinity;
+    at -= closing * (end - t);
+    t = end;
+    if (own_end <= end) ++i;
+    if (other_end <= end) ++j;
+  }
+}
+
 double TimeToCollisionStopping(const Vec2& p, const Vec2& own, double own_stop_s, const Vec2& other,
                                double other_stop_s, double radius) {
-  // Piecewise: both moving, then one of them, then neither.
-  const double first = std::min(own_stop_s, other_stop_s);
-  const double tau = TimeToCollision(p, own - other, radius);
-  if (tau <= first || !std::isfinite(first)) return tau;
-  const Vec2 at_first = p - (own - other) * first;
-  const bool own_stops_first = own_stop_s <= other_stop_s;
-  const Vec2 moving = own_stops_first ? Vec2(-other) : own;
-  const double second = std::max(own_stop_s, other_stop_s);
-  const double later = TimeToCollision(at_first, moving, radius);
-  if (first + later <= second || !std::isfinite(second)) return first + later;
-  // Both standing: they meet only if they stand within reach.
-  const Vec2 at_second = at_first - moving * (second - first);
-  return at_second.squaredNorm() <= radius * radius ? second : kInfinity;
+  const Leg own_leg{own, own_stop_s};
+  const Leg other_leg{other, other_stop_s};
+  return TimeToContact(p, std::span(&own_leg, 1), std::span(&other_leg, 1), radius);
 }
 
 double InteractionEnergy(double tau_s, const SocialConfig& config) {
@@ -82,6 +99,14 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     // need to cover the stopping distance at this velocity), then a reaction time.
     const double horizon =
         self.step_time_s / std::sqrt(fraction) + self.stop_distance_m / speed + config.reaction_s;
+    // The pelvis turns through the step on an arc: it covers the step along the arc's chord,
+    // halfway between the way it faces and the new heading, and walks on along the heading after.
+    // The safety check follows that path; near others, the chord is where the bodies meet.
+    const Vec2 bisector = self.facing + direction;
+    const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
+    const double step_s = self.step_time_s / std::sqrt(fraction);
+    const std::array<Leg, 2> own_path = {Leg{speed * chord, std::min(step_s, stands_s)},
+                                         Leg{velocity, stands_s}};
     double energy = 0.0;
     *least_tau = kInfinity;
     *safe = true;
@@ -109,13 +134,19 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       // other on its right, as on the road) takes care of it.
       const bool gives_way = n.velocity.squaredNorm() > kWalkingSpeed * kWalkingSpeed &&
                              LeftOf(self.facing).dot(p) < 0.0;
+      const auto meets_before_standing = [&](const Vec2& other_velocity) {
+        const Leg other_path{other_velocity, n.stands_in_s};
+        return TimeToContact(p, own_path, std::span(&other_path, 1), contact) < horizon;
+      };
+      // Nor may it run into the other should that one stop as soon as it can.
+      const auto stops_in_the_way = [&] {
+        return TimeToContact(p, own_path, n.stopping, contact) < horizon;
+      };
       const bool unsafe =
           distance2 <= contact * contact
               ? p.dot(closing) > 0.0
-              : contact_tau < horizon ||
-                    (gives_way && fraction < 1.0 &&
-                     TimeToCollisionStopping(p, velocity, stands_s, fraction * n.velocity,
-                                             n.stands_in_s, contact) < horizon);
+              : meets_before_standing(n.velocity) || stops_in_the_way() ||
+                    (gives_way && fraction < 1.0 && meets_before_standing(fraction * n.velocity));
       *safe = *safe && !unsafe;
     }
     const double turn = 1.0 - direction.dot(preferred);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "scenarios/scenario_runner.h"
+#include "support/obstacles.h"
 #include "tauwalk/scene/steersuite_loader.h"
 
 namespace tauwalk::testing {
@@ -102,7 +103,7 @@ TEST(WalkersTest, AloneTheWalkIsUnchangedByOthersFarAway) {
 
 // Stopping for someone and setting off again keeps the feet in order: they alternate, and a foot
 // lifts only after it has landed. SteerSuite's double-squeeze makes walkers stop for each other
-// (SocialConfig::safety_horizon_s).
+// (SocialConfig::reaction_s).
 TEST(WalkersTest, StoppingAndSettingOffKeepsTheFeetInOrder) {
   const std::string file =
       std::string(TAUWALK_SHARED_DIR) + "/scenarios/steersuite/double-squeeze.xml";
@@ -124,6 +125,24 @@ TEST(WalkersTest, StoppingAndSettingOffKeepsTheFeetInOrder) {
     }
   }
   EXPECT_GT(waits, 0);
+}
+
+// Set down facing away from its goal in a corridor narrower than the circle a walk turns on, the
+// walker turns on the spot before it sets off, instead of walking a loop into the wall.
+TEST(WalkersTest, FacingAwayInACorridorTurnsOnTheSpot) {
+  scene::ActorDesc a = Actor("back", {0, 0}, {-10, 0});
+  a.facing = Vec2(1, 0);
+  scene::SceneDesc s = Open({a});
+  s.obstacles = {test_support::BoxObstacle("north", {0, 1.3}, {30, 1}, 2),
+                 test_support::BoxObstacle("south", {0, -1.3}, {30, 1}, 2)};
+  const ScenarioRun r = RunScene(s);
+  ExpectCleanWalk(r);
+  // Until it faces within a right angle of the goal, the pelvis stays where it stood.
+  const sim::ActorRecord& back = r.record("back");
+  for (const sim::RootKey& k : back.root) {
+    if (YawToDirection(k.yaw).dot(Vec2(-1, 0)) > 0.0) break;
+    EXPECT_LT(k.position.norm(), 0.05) << "at " << k.t << " s";
+  }
 }
 
 TEST(WalkersTest, ActorOrderDoesNotChangeTheMeeting) {

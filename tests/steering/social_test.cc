@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <span>
 #include <vector>
 
 namespace tauwalk::steering {
@@ -111,6 +113,36 @@ TEST(ChooseSocialStep, StopsWhenEveryStepWouldMeetSomeone) {
       ChooseSocialStep(WalkerAtOrigin(), far, DegToRad(30), SocialConfig{}, none);
   EXPECT_FALSE(d.stop);
   EXPECT_LT(d.speed_fraction, 1.0);
+}
+
+TEST(TimeToContact, FollowsEachLegInTurn) {
+  // Past a standing walker 1 m to the side of the first leg (touching at 0.5 m): clear along it,
+  // then the second leg turns toward it and touches half way up, 0.5 s into it.
+  const std::array<Leg, 2> own = {Leg{{1.0, 0.0}, 2.0}, Leg{{0.0, 1.0}, 3.0}};
+  const std::array<Leg, 1> standing = {Leg{{0.0, 0.0}}};
+  EXPECT_NEAR(TimeToContact({2.0, 1.0}, own, standing, 0.5), 2.5, 1e-12);
+  // Along the first leg alone (then standing at its end) the two never touch.
+  EXPECT_TRUE(std::isinf(TimeToContact({2.0, 1.0}, std::span(own).first(1), standing, 0.5)));
+}
+
+TEST(ChooseSocialStep, KeepsItsDistanceBehindOneWhoMightStop) {
+  // One walks 1 m ahead at the same pace: walking on, the gap never closes. But should it stop
+  // as soon as it can (the rest of its step, then a closing step), the one behind at full pace
+  // would run into it before standing itself, so it drops back.
+  Neighbour ahead{{1.0, 0.0}, {1.35, 0.0}, 0.23};
+  ahead.stopping = {Leg{{1.35, 0.0}, 0.3}, Leg{{0.65, 0.0}, 0.85}};
+  const SocialChoice c =
+      ChooseSocialStep(WalkerAtOrigin(), std::span(&ahead, 1), DegToRad(30), SocialConfig{},
+                       kAllClear);
+  EXPECT_FALSE(c.stop);
+  EXPECT_LT(c.speed_fraction, 1.0);
+  // One that would walk on even then is followed at full pace.
+  ahead.stopping = {Leg{{1.35, 0.0}}, Leg{{1.35, 0.0}}};
+  const SocialChoice d =
+      ChooseSocialStep(WalkerAtOrigin(), std::span(&ahead, 1), DegToRad(30), SocialConfig{},
+                       kAllClear);
+  EXPECT_FALSE(d.stop);
+  EXPECT_EQ(d.speed_fraction, 1.0);
 }
 
 }  // namespace

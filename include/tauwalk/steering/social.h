@@ -6,6 +6,7 @@
 // avoidance shows in the feet: a turned step, a shorter one, or both.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <span>
@@ -36,6 +37,12 @@ struct SocialConfig {
   double contact_margin_m = 0.05;  // [m] [0, 1]
 };
 
+// A stretch of a predicted walk: the velocity held until `until_s` from now. [m/s] [s]
+struct Leg {
+  Vec2 velocity = Vec2::Zero();
+  double until_s = std::numeric_limits<double>::infinity();
+};
+
 // What a walker shows the others: where its body is and how it moves. [m] [m/s] [world]
 struct Neighbour {
   Vec2 position = Vec2::Zero();
@@ -45,12 +52,22 @@ struct Neighbour {
   // When, from now, it will stand still at its goal; infinity while it is not heading there. [s]
   double stands_in_s = std::numeric_limits<double>::infinity();
   bool present = true;  // False before it starts and after it has arrived: not in the way.
+  // Its way should it stop as soon as it can: the rest of its step, then the closing step that
+  // brings its feet together; standing after. (A walker already stopping, or standing, has only
+  // the first, or none.)
+  std::array<Leg, 2> stopping{};
 };
 
 // Time until discs at `p` (relative position of the other) approaching with relative velocity `v`
 // (own minus other's) come within `radius` (sum of both radii): the smaller root of
 // |p - v tau| = radius. 0 when already within it; infinity when they never meet. [s]
 double TimeToCollision(const Vec2& p, const Vec2& v, double radius);
+
+// Time until two walkers, each predicted as legs one after the other (`until_s` rising, the last
+// held for ever or, ending, standing after it), first come within `radius` of each other; `p` is
+// the other's position relative to this walker. Infinity when they never do. [s]
+double TimeToContact(const Vec2& p, std::span<const Leg> own, std::span<const Leg> other,
+                     double radius);
 
 // The same for two walkers that each stand still from a time on (they reach their goals): the
 // walker moves at `own` until `own_stop_s`, the other at `other` until `other_stop_s`; infinity
