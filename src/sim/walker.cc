@@ -36,6 +36,9 @@ constexpr double kWaitLookSpread = 0.25;
 // A walker that has stood this long for others, with no safe step toward its goal, takes any safe
 // way. [s]
 constexpr double kWayOutAfterS = 1.0;
+// Among others, a step may be faster than the last by at most this fraction of the walker's
+// speed (about 0.6 m/s^2 at 1.3 m/s): a walker gathers speed over steps. [fraction]
+constexpr double kSpeedUpPerStep = 0.25;
 // How far along the route the walker heads for. [m]
 constexpr double kRouteLookAheadM = 0.8;
 // A route corner the walker is past, on the way to the next, counts as passed within this. [m]
@@ -257,6 +260,12 @@ steering::Neighbour Walker::View(double t) const {
     const double closing_speed = kLandingReachSteps * body_.step_length / body_.step_time;
     n.stopping[1] = steering::Leg{closing_speed * YawToDirection(segment_end_yaw_),
                                   step_left + body_.step_time};
+  }
+  n.heading_on = n.stopping;
+  const Vec2 way_on = Target(segment_end_position_) - segment_end_position_;
+  if (phase_ == Phase::kWalking && way_on.norm() > 1e-6) {
+    const double fastest = std::min(1.0, n.velocity.norm() / body_.speed + kSpeedUpPerStep);
+    n.heading_on[1] = steering::Leg{fastest * body_.speed * way_on.normalized(), n.stands_in_s};
   }
   return n;
 }
@@ -640,18 +649,20 @@ bool Walker::TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) cons
   const double bearing =
       std::acos(std::clamp(to_target.dot(YawToDirection(root.yaw)) / distance, -1.0, 1.0));
   if (bearing <= full) return false;
+  // Behind the walker (past a right angle), however far: people turn round on the spot rather
+  // than walk a loop.
+  if (bearing > kPi / 2) return true;
   // The circle a walk at normal steps turns on, each step turning the most it may: a target at
-  // `bearing` lies inside it nearer than its chord 2 r sin(bearing); behind the walker (past a
-  // right angle), nearer than its diameter.
+  // `bearing` lies inside it nearer than its chord 2 r sin(bearing).
   const double turning_radius = body_.step_length / (2.0 * std::sin(0.5 * full));
-  const double chord = 2.0 * turning_radius * (bearing > kPi / 2 ? 1.0 : std::sin(bearing));
-  return distance < chord;
+  return distance < 2.0 * turning_radius * std::sin(bearing);
 }
 
 std::optional<Vec2> Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& current,
                                                const Vec2& heading) {
-  // The coming step, and the closing step that may have to follow it.
-  const double look_ahead = (1.0 + kLandingReachSteps) * body_.step_length;
+  // Two steps on, and the closing step that may have to follow: a turn of at most a step's limit
+  // each step starts early enough to round a corner of what the route passed close by.
+  const double look_ahead = (2.0 + kLandingReachSteps) * body_.step_length;
   world_.QueryDisc(root.position, look_ahead + body_.half_width() + config_.route_clearance_m + 1.0,
                    planned_ids_);
   std::erase_if(planned_ids_, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
@@ -667,7 +678,7 @@ std::optional<Vec2> Walker::KeepClearOfPlanned(const RootKey& root, const Vec2& 
                                             look_ahead, body_, route, &clear);
   if (clear) return kept;
   // Closer in than the route keeps (squeezed there by others): any heading the body fits by.
-  route.side_clearance_m = 0.0;
+  route.side_clearance_m = 0.05;
   const Vec2 squeezed = steering::ChooseHeading(world_, planned_ids_, root.position, current,
                                                 heading, look_ahead, body_, route, &clear);
   if (clear) return squeezed;
@@ -725,6 +736,9 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
   self.speed = body_.speed;
   self.radius = body_.half_width();
   self.step_time_s = body_.step_time;
+  self.setting_off = footfalls_ == 0;
+  self.fastest_fraction = std::clamp(root.speed / body_.speed + kSpeedUpPerStep,
+                                     config_.social.min_speed_fraction, 1.0);
   self.stop_distance_m = kLandingReachSteps * body_.step_length;
   if (TargetIsGoal()) self.stands_after_m = std::max((destination_ - root.position).norm(), 1e-3);
   return steering::ChooseSocialStep(self, neighbours_, max_turn, config_.social, is_clear);

@@ -146,6 +146,8 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
           distance2 <= contact * contact
               ? p.dot(closing) > 0.0
               : meets_before_standing(n.velocity) || stops_in_the_way() ||
+                    (self.setting_off &&
+                     TimeToContact(p, own_path, n.heading_on, contact) < horizon) ||
                     (gives_way && fraction < 1.0 && meets_before_standing(fraction * n.velocity));
       *safe = *safe && !unsafe;
     }
@@ -160,7 +162,14 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     double least_tau = kInfinity;
     double cost = kInfinity;
   };
-  // The preferred walk itself is the first candidate (no turn, full speed).
+  // The preferred walk itself, at full speed: when it meets no one and is safe, no one is in
+  // play and it is taken as it is.
+  {
+    double least_tau = kInfinity;
+    bool safe = true;
+    if (score(preferred, 1.0, &least_tau, &safe) == 0.0 && safe) return choice;
+  }
+  // Otherwise it is the first candidate (no turn, at the fastest pace open to this step).
   Candidate cheapest{preferred};
   Candidate cheapest_safe{preferred};
   for (const double turn_deg : kTurnsDeg) {
@@ -170,8 +179,9 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
     if (turn_deg != 0.0 && !is_clear(direction)) continue;
     for (const double step : kSpeedSteps) {
-      Candidate c{direction, step > 0.0 ? std::max(step, config.min_speed_fraction)
-                                        : config.min_speed_fraction};
+      const double slowest = std::min(config.min_speed_fraction, self.fastest_fraction);
+      Candidate c{direction,
+                  std::min(step > 0.0 ? std::max(step, slowest) : slowest, self.fastest_fraction)};
       bool safe = true;
       c.cost = score(direction, c.fraction, &c.least_tau, &safe);
       if (c.cost < cheapest.cost - 1e-12) cheapest = c;

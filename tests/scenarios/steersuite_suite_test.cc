@@ -87,10 +87,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         "3-squeeze.xml", "3-way-confusion-1.xml", "3-way-confusion-2.xml",
         "4-way-confusion-obstacle.xml", "4-way-confusion.xml", "almost-Vortex.xml",
-        "almost_vortex2.xml", "circle-20.xml", "concentric-circles.xml", "crossing-1.xml",
-        "crossing-2.xml", "crossing-3.xml", "crossing-4.xml", "crossing-5.xml", "crossing-6.xml",
-        "crossing-obstacle.xml", "crossing-trick.xml", "curves.xml", "cut-across-1.xml",
-        "cut-across-2.xml", "doorway-one-way.xml", "doorway-two-way.xml",
+        "almost_vortex2.xml", "circle-20.xml", "concentric-circles-noise.xml",
+        "concentric-circles.xml", "crossing-1.xml", "crossing-2.xml", "crossing-3.xml",
+        "crossing-4.xml", "crossing-5.xml", "crossing-6.xml", "crossing-obstacle.xml",
+        "crossing-trick.xml", "curves.xml", "cut-across-1.xml", "cut-across-2.xml",
+        "doorway-one-way.xml", "double-squeeze.xml", "doorway-two-way.xml",
         "dragon_age/brc100d-1Agent.xml", "dragon_age/brc100d.xml", "fan-in.xml", "fan-out.xml",
         "frogger.xml", "fun.xml", "more/4-way-confusion-obstacle.xml", "more/4-way-confusion.xml",
         "more/circle-10.xml", "more/circle-15.xml", "more/circle-20.xml",
@@ -104,23 +105,6 @@ INSTANTIATE_TEST_SUITE_P(
         "simple-wall.xml", "simple_examplev2.xml", "squeeze.xml", "surprise-1.xml",
         "surprise-2.xml", "testing.xml", "wall-squeeze.xml"),
     CaseName);
-
-// The cases not yet walked cleanly: concentric-circles-noise, where two walkers of the jittered
-// rings turn into each other at the same footfall, and double-squeeze, two side by side meeting
-// two others in a corridor with room for one lane each way, where a walker who stepped back to let
-// them by grazes the wall. They run, print their scores and are skipped with what went wrong;
-// one that comes out clean fails here, to be moved to the list above.
-class SteerSuiteOpenCaseTest : public SteerSuiteCaseTest {};
-
-TEST_P(SteerSuiteOpenCaseTest, IsNotYetClean) {
-  const std::vector<std::string> problems = RunCase(GetParam());
-  ASSERT_FALSE(problems.empty()) << "now clean: move it to UpToTwentyAgents";
-  GTEST_SKIP() << Join(problems);
-}
-
-INSTANTIATE_TEST_SUITE_P(UpToTwentyAgentsOpen, SteerSuiteOpenCaseTest,
-                         ::testing::Values("concentric-circles-noise.xml", "double-squeeze.xml"),
-                         CaseName);
 
 }  // namespace
 }  // namespace tauwalk::testing

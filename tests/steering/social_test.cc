@@ -145,5 +145,19 @@ TEST(ChooseSocialStep, KeepsItsDistanceBehindOneWhoMightStop) {
   EXPECT_EQ(d.speed_fraction, 1.0);
 }
 
+TEST(ChooseSocialStep, GathersSpeedOverStepsAmongOthers) {
+  // Slowed to 0.35 last step with someone coming: this step may be at most 0.25 faster.
+  SocialWalker w = WalkerAtOrigin();
+  w.fastest_fraction = 0.6;
+  const std::vector<Neighbour> coming = {{{8.0, 0.0}, {-1.35, 0.0}, 0.23}};
+  const SocialChoice c = ChooseSocialStep(w, coming, DegToRad(30), SocialConfig{}, kAllClear);
+  EXPECT_LE(c.speed_fraction, 0.6);
+  // With no one in play (walking away, side by side), the walk is the preferred one at full pace.
+  const std::vector<Neighbour> away = {{{0.0, 4.0}, {1.35, 0.0}, 0.23}};
+  const SocialChoice d = ChooseSocialStep(w, away, DegToRad(30), SocialConfig{}, kAllClear);
+  EXPECT_FALSE(d.adjusted);
+  EXPECT_EQ(d.speed_fraction, 1.0);
+}
+
 }  // namespace
 }  // namespace tauwalk::steering

@@ -34,7 +34,7 @@ struct SocialConfig {
   // more. The cheapest safe step is taken; when no step is safe the walker stops (feet together)
   // and waits until one is.
   double reaction_s = 0.2;         // [s] [0, 5]
-  double contact_margin_m = 0.05;  // [m] [0, 1]
+  double contact_margin_m = 0.10;  // [m] [0, 1]
 };
 
 // A stretch of a predicted walk: the velocity held until `until_s` from now. [m/s] [s]
@@ -56,6 +56,9 @@ struct Neighbour {
   // brings its feet together; standing after. (A walker already stopping, or standing, has only
   // the first, or none.)
   std::array<Leg, 2> stopping{};
+  // Its way should it head, once this step is done, straight where it is going, as fast as it
+  // may then. (A walker standing has none.)
+  std::array<Leg, 2> heading_on{};
 };
 
 // Time until discs at `p` (relative position of the other) approaching with relative velocity `v`
@@ -99,6 +102,12 @@ struct SocialWalker {
   double step_time_s = 0.53;
   // How far the pelvis still travels in the closing step that brings it to a stand. [m] [>= 0]
   double stop_distance_m = 0.35;
+  // The fastest pace this step may take, as a fraction of `speed`: people gather speed over a
+  // few steps, and a neighbour that does is one the others can foresee. [fraction] (0, 1]
+  double fastest_fraction = 1.0;
+  // It is setting off from standing: it waits for those walking by, whichever way they turn next
+  // toward where they are going. (They, seeing it stand, cannot foresee it.)
+  bool setting_off = false;
   // How far ahead it will stand still anyway: its goal, on the last leg. [m] [> 0]
   double stands_after_m = std::numeric_limits<double>::infinity();
 };
