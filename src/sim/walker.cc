@@ -250,6 +250,8 @@ steering::Neighbour Walker::View(double t) const {
   }
   if (TargetIsGoal() && root.speed > 1e-6) {
     n.stands_in_s = (destination_ - root.position).norm() / root.speed;
+    // It leaves once its closing step at the goal is done.
+    if (!unreachable_) n.leaves_in_s = n.stands_in_s + body_.step_time;
   }
   const double step_left = std::max(left, 0.0);
   n.stopping[0] = steering::Leg{n.velocity, step_left};
@@ -741,6 +743,7 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
                                      config_.social.min_speed_fraction, 1.0);
   self.stop_distance_m = kLandingReachSteps * body_.step_length;
   if (TargetIsGoal()) self.stands_after_m = std::max((destination_ - root.position).norm(), 1e-3);
+  if (TargetIsGoal() && !unreachable_) self.leaves_after_m = self.stands_after_m;
   return steering::ChooseSocialStep(self, neighbours_, max_turn, config_.social, is_clear);
 }
 

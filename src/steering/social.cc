@@ -95,6 +95,7 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     const double speed = fraction * self.speed;
     const Vec2 velocity = speed * direction;
     const double stands_s = self.stands_after_m / speed;
+    const double own_leaves_s = self.leaves_after_m / speed + self.step_time_s;  // closing step
     // Until the walker could stand: this step, then the closing step (taken as the time it would
     // need to cover the stopping distance at this velocity), then a reaction time.
     const double horizon =
@@ -134,21 +135,24 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       // other on its right, as on the road) takes care of it.
       const bool gives_way = n.velocity.squaredNorm() > kWalkingSpeed * kWalkingSpeed &&
                              LeftOf(self.facing).dot(p) < 0.0;
-      const auto meets_before_standing = [&](const Vec2& other_velocity) {
+      // Whether they would touch, the other going `other`'s way, before this walker could stand
+      // (or before either has reached its goal and left).
+      const double until = std::min(horizon, std::min(own_leaves_s, n.leaves_in_s));
+      const auto meets = [&](std::span<const Leg> other) {
+        return TimeToContact(p, own_path, other, contact) < until;
+      };
+      const auto meets_walking_on = [&](const Vec2& other_velocity) {
         const Leg other_path{other_velocity, n.stands_in_s};
-        return TimeToContact(p, own_path, std::span(&other_path, 1), contact) < horizon;
+        return meets(std::span(&other_path, 1));
       };
-      // Nor may it run into the other should that one stop as soon as it can.
-      const auto stops_in_the_way = [&] {
-        return TimeToContact(p, own_path, n.stopping, contact) < horizon;
-      };
+      // Nor may it run into the other should that one stop as soon as it can; and setting off,
+      // it waits for any that may turn its way.
       const bool unsafe =
           distance2 <= contact * contact
               ? p.dot(closing) > 0.0
-              : meets_before_standing(n.velocity) || stops_in_the_way() ||
-                    (self.setting_off &&
-                     TimeToContact(p, own_path, n.heading_on, contact) < horizon) ||
-                    (gives_way && fraction < 1.0 && meets_before_standing(fraction * n.velocity));
+              : meets_walking_on(n.velocity) || meets(n.stopping) ||
+                    (self.setting_off && meets(n.heading_on)) ||
+                    (gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity));
       *safe = *safe && !unsafe;
     }
     const double turn = 1.0 - direction.dot(preferred);

@@ -51,6 +51,9 @@ struct Neighbour {
   double radius = 0.0;  // Half the shoulder width. [m]
   // When, from now, it will stand still at its goal; infinity while it is not heading there. [s]
   double stands_in_s = std::numeric_limits<double>::infinity();
+  // When, from now, it will have reached its goal and left the scene, as arrived walkers do;
+  // infinity while it is not heading there (or heads for the nearest it can reach). [s]
+  double leaves_in_s = std::numeric_limits<double>::infinity();
   bool present = true;  // False before it starts and after it has arrived: not in the way.
   // Its way should it stop as soon as it can: the rest of its step, then the closing step that
   // brings its feet together; standing after. (A walker already stopping, or standing, has only
@@ -110,6 +113,9 @@ struct SocialWalker {
   bool setting_off = false;
   // How far ahead it will stand still anyway: its goal, on the last leg. [m] [> 0]
   double stands_after_m = std::numeric_limits<double>::infinity();
+  // How far ahead it will have reached its goal and left the scene (none for a goal it cannot
+  // reach). [m] [> 0]
+  double leaves_after_m = std::numeric_limits<double>::infinity();
 };
 
 // Picks the step's heading and speed. Candidates turn from `self.preferred` by up to
