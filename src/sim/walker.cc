@@ -376,8 +376,8 @@ void Walker::OnFootfall(double t) {
     segment_duration_ = 0.0;
     record_.root.push_back(segment_start_);
     const bool at_goal = (end.position - desc_.goal).norm() <= desc_.goal_radius;
-    if (stopping_for_walker_ && !at_goal) {
-      stopping_for_walker_ = false;
+    if (wait_after_closing_ && !at_goal) {
+      wait_after_closing_ = false;
       Wait(t, segment_start_);
       return;
     }
@@ -455,7 +455,7 @@ void Walker::PlanNextStep(double t) {
   const double off_way = way.norm() > 1e-6 ? WrapAngle(DirectionToYaw(way) - root.yaw) : 0.0;
   if (phase_ == Phase::kWalking && footfalls_ == 0 && std::abs(off_way) > most) {
     blocked = true;
-    stopping_for_walker_ = true;
+    wait_after_closing_ = true;
     heading = YawToDirection(root.yaw + std::clamp(off_way, -most, most));
   }
   if (phase_ == Phase::kWalking && !blocked && to_target.norm() > 1e-6) {
@@ -493,7 +493,7 @@ void Walker::PlanNextStep(double t) {
       // Walking on would meet a wall (turned away from the route for others, say): stand, and
       // turn on the spot to where the way goes on.
       blocked = true;
-      stopping_for_walker_ = true;
+      wait_after_closing_ = true;
       heading = current;
     }
   }
@@ -501,43 +501,7 @@ void Walker::PlanNextStep(double t) {
   // timed (its steps are fixed by the obstacle) or the walk is starting or ending.
   double speed_fraction = 1.0;
   if (phase_ == Phase::kWalking && !blocked && hurdles_.empty() && !lock_) {
-    steering::SocialChoice social = AvoidWalkers(root, way_out_.value_or(heading), false);
-    Vec2 wanted = to_target.norm() > 1e-6 ? Vec2(to_target.normalized()) : current;
-    if (social.stop) way_out_.reset();  // The way out closed too: look afresh.
-    // Stood too long with no step safe toward the goal (others standing around it, as in a knot
-    // where each waits for the next): any safe way will do, turning on the spot to take it; the
-    // route is planned again from where it leads.
-    if (social.stop && footfalls_ == 0 && waiting_since_s_ >= 0.0 &&
-        t - waiting_since_s_ >= kWayOutAfterS) {
-      const steering::SocialChoice way_out = AvoidWalkers(root, heading, true);
-      if (!way_out.stop) {
-        off_route_ = true;
-        if (way_out.heading.dot(current) >= std::cos(most) - 1e-9) {
-          social = way_out;
-        } else {
-          way_out_ = way_out.heading;
-          wanted = way_out.heading;
-        }
-      }
-    }
-    heading = social.heading;
-    speed_fraction = social.speed_fraction;
-    // No step is safe from the others: stop (feet together) and let them by; standing, stay.
-    if (social.stop) {
-      const double off = WrapAngle(DirectionToYaw(wanted) - root.yaw);
-      if (footfalls_ == 0 && std::abs(off) <= DegToRad(config_.steering.max_turn_per_step_deg)) {
-        if (waiting_since_s_ < 0.0) waiting_since_s_ = t;
-        Wait(t, root);
-        return;
-      }
-      // Stopping, or standing turned away from where it wants to go: the closing step brings the
-      // feet together, turning toward the target on the spot as it does, so that the way on is
-      // one step when it opens.
-      blocked = true;
-      stopping_for_walker_ = true;
-      if (waiting_since_s_ < 0.0) waiting_since_s_ = t;
-      heading = footfalls_ == 0 ? YawToDirection(root.yaw + std::clamp(off, -most, most)) : current;
-    }
+    if (!StepAmongOthers(t, root, to_target, most, &heading, &speed_fraction, &blocked)) return;
     // Sharp turns are taken with shorter steps.
     const double turn = std::acos(std::clamp(heading.dot(current), -1.0, 1.0));
     const double full = DegToRad(config_.steering.max_turn_per_step_deg);
@@ -642,6 +606,49 @@ void Walker::PlanNextStep(double t) {
   record_.footsteps.push_back(step);
   pending_step_length_ = (step.to - planted).dot(heading);
   next_footfall_s_ = step.land_s;
+}
+
+bool Walker::StepAmongOthers(double t, const RootKey& root, const Vec2& to_target, double most,
+                             Vec2* heading, double* speed_fraction, bool* blocked) {
+  const Vec2 current = YawToDirection(root.yaw);
+  steering::SocialChoice social = AvoidWalkers(root, way_out_.value_or(*heading), false);
+  Vec2 wanted = to_target.norm() > 1e-6 ? Vec2(to_target.normalized()) : current;
+  if (social.stop) way_out_.reset();  // The way out closed too: look afresh.
+  // Stood too long with no step safe toward the goal (others standing around it, as in a knot
+  // where each waits for the next): any safe way will do, turning on the spot to take it; the
+  // route is planned again from where it leads.
+  if (social.stop && footfalls_ == 0 && waiting_since_s_ >= 0.0 &&
+      t - waiting_since_s_ >= kWayOutAfterS) {
+    const steering::SocialChoice way_out = AvoidWalkers(root, *heading, true);
+    if (!way_out.stop) {
+      off_route_ = true;
+      if (way_out.heading.dot(current) >= std::cos(most) - 1e-9) {
+        social = way_out;
+      } else {
+        way_out_ = way_out.heading;
+        wanted = way_out.heading;
+      }
+    }
+  }
+  *heading = social.heading;
+  *speed_fraction = social.speed_fraction;
+  // No step is safe from the others: stop (feet together) and let them by; standing, stay.
+  if (social.stop) {
+    const double off = WrapAngle(DirectionToYaw(wanted) - root.yaw);
+    if (footfalls_ == 0 && std::abs(off) <= DegToRad(config_.steering.max_turn_per_step_deg)) {
+      if (waiting_since_s_ < 0.0) waiting_since_s_ = t;
+      Wait(t, root);
+      return false;
+    }
+    // Stopping, or standing turned away from where it wants to go: the closing step brings the
+    // feet together, turning toward the target on the spot as it does, so that the way on is
+    // one step when it opens.
+    *blocked = true;
+    wait_after_closing_ = true;
+    if (waiting_since_s_ < 0.0) waiting_since_s_ = t;
+    *heading = footfalls_ == 0 ? YawToDirection(root.yaw + std::clamp(off, -most, most)) : current;
+  }
+  return true;
 }
 
 bool Walker::TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) const {

@@ -107,14 +107,16 @@ class Walker {
 
   Vec2 planted_[2];  // Left, right foot centres.
   Foot last_landed_ = Foot::kLeft;
-  int footfalls_ = 0;                 // Footfalls landed since the stance.
-  int restarts_ = 0;                  // Times it set off again after stopping short of the goal.
-  bool stopping_for_walker_ = false;  // The closing step under way is a stop to let someone by.
-  double next_look_s_ = 0.0;          // When a waiting walker next checks whether the way is clear.
-  double look_interval_s_ = 0.0;      // How often it checks. [s]
-  double waiting_since_s_ = -1.0;     // When the present wait began; < 0 while walking. [s]
-  bool off_route_ = false;            // Took a way out from others: plan the route again.
-  std::optional<Vec2> way_out_;       // The way out being turned to, while it stays safe.
+  int footfalls_ = 0;  // Footfalls landed since the stance.
+  int restarts_ = 0;   // Times it set off again after stopping short of the goal.
+  // The closing step under way ends in a wait and a fresh look (a stop to let someone by, a turn
+  // on the spot), not in setting off again at once.
+  bool wait_after_closing_ = false;
+  double next_look_s_ = 0.0;       // When a waiting walker next checks whether the way is clear.
+  double look_interval_s_ = 0.0;   // How often it checks. [s]
+  double waiting_since_s_ = -1.0;  // When the present wait began; < 0 while walking. [s]
+  bool off_route_ = false;         // Took a way out from others: plan the route again.
+  std::optional<Vec2> way_out_;    // The way out being turned to, while it stays safe.
   // Stands at `root` from t until a step is safe.
   void Wait(double t, const RootKey& root);
   // `heading`, or the nearest heading to it within the step's turn that keeps the route's
@@ -122,6 +124,11 @@ class Walker {
   // clear of them); none when no heading does.
   std::optional<Vec2> KeepClearOfPlanned(const RootKey& root, const Vec2& current,
                                          const Vec2& heading);
+  // The coming step among other walkers: turns `heading` and sets `speed_fraction` to keep clear
+  // of them, or sets `blocked` for a closing step (stop, or turn on the spot). False when the
+  // walker stands waiting instead, with no step to take.
+  bool StepAmongOthers(double t, const RootKey& root, const Vec2& to_target, double most,
+                       Vec2* heading, double* speed_fraction, bool* blocked);
   // Whether the target lies inside the circle the walk turns on (turning on the spot is needed).
   bool TargetIsBeyondTurn(const RootKey& root, const Vec2& to_target) const;
   // The steering of the coming step: the configured one, with the turn limit doubled when turning
