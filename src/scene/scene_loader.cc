@@ -31,9 +31,9 @@ constexpr std::array<std::string_view, 6> kCylinderKeys{"id",     "shape",  "cen
 // When the shape is unknown, the keys of either shape are accepted (and only their types checked).
 constexpr std::array<std::string_view, 8> kAnyObstacleKeys{
     "id", "shape", "center", "size", "radius", "height", "yaw_deg", "planned"};
-constexpr std::array<std::string_view, 10> kActorKeys{
-    "id",        "start",  "goal",       "height",      "speed",
-    "waypoints", "facing", "start_time", "goal_radius", "body"};
+constexpr std::array<std::string_view, 11> kActorKeys{
+    "id",     "start",      "goal",        "height",         "speed", "waypoints",
+    "facing", "start_time", "goal_radius", "leaves_at_goal", "body"};
 
 template <std::size_t N>
 bool Contains(const std::array<std::string_view, N>& keys, std::string_view key) {
@@ -371,6 +371,9 @@ class SceneReader {
         ReadNumber(field, path, kNonNegative, &actor->start_time);
       } else if (key == "goal_radius") {
         ReadNumber(field, path, kGoalRadiusRule, &actor->goal_radius);
+      } else if (key == "leaves_at_goal") {
+        std::optional<bool> leaves;
+        if (ReadBool(field, path, &leaves)) actor->leaves_at_goal = *leaves;
       } else if (key == "body") {
         ReadBody(field, path, &actor->body);
       } else {

@@ -108,6 +108,7 @@ void WriteActor(const ActorDesc& actor, std::string* out, int depth) {
   if (actor.goal_radius != kDefaultGoalRadiusM) {
     object.Member("goal_radius", Number(actor.goal_radius));
   }
+  if (actor.leaves_at_goal) object.Member("leaves_at_goal", "true");
   bool any_override = false;
   for (const BodyField& field : kBodyFields) any_override |= (actor.body.*field.member).has_value();
   if (any_override) {

@@ -939,6 +939,8 @@ class CaseBuilder {
       // SteerSuite's agents complete a target once within their own radius of it; several of
       // its cases send agents to one point, where the later ones stop beside the first.
       actor.goal_radius = std::min(agent.radius, kMaxGoalRadius);
+      // And they leave the case once there: SteerBench scores an agent until it arrives.
+      actor.leaves_at_goal = true;
       // One speed per actor: the first goal's desiredSpeed, clamped into the range ValidateScene
       // accepts (the public cases use 1.3 m/s; a generated one goes up to 1.8).
       actor.speed = std::clamp(agent.goals.front().desired_speed, kMinActorSpeed, kMaxActorSpeed);

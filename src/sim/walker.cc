@@ -228,15 +228,21 @@ perception::Eye Walker::EyeAt(double t, const Vec2& heading) const {
 steering::Neighbour Walker::View(double t) const {
   steering::Neighbour n;
   n.radius = body_.half_width();
-  // Standing at the start until its start time, then walking; once arrived it leaves the scene
-  // for the others, as SteerSuite's agents do (and SteerBench scores them).
+  // Standing at the start until its start time, then walking; once arrived it stands at its goal,
+  // or leaves the scene for the others if it is to (ActorDesc::leaves_at_goal).
   if (phase_ == Phase::kStanding) {
     n.position = desc_.start;
+    // About to set off: its first step, half a step on toward its way in a step's time.
+    const Vec2 way_on = Target(desc_.start) - desc_.start;
+    if (t >= desc_.start_time && way_on.norm() > 1e-6) {
+      n.heading_on[0] =
+          steering::Leg{(1.0 - kLandingReachSteps) * body_.speed * way_on.normalized()};
+    }
     return n;
   }
   if (phase_ == Phase::kDone) {
     n.position = record_.root.back().position;
-    n.present = !record_.reached_goal;
+    n.present = !(record_.reached_goal && desc_.leaves_at_goal);
     return n;
   }
   const RootKey root = RootAtTime(t);
@@ -251,7 +257,7 @@ steering::Neighbour Walker::View(double t) const {
   if (TargetIsGoal() && root.speed > 1e-6) {
     n.stands_in_s = (destination_ - root.position).norm() / root.speed;
     // It leaves once its closing step at the goal is done.
-    if (!unreachable_) n.leaves_in_s = n.stands_in_s + body_.step_time;
+    if (!unreachable_ && desc_.leaves_at_goal) n.leaves_in_s = n.stands_in_s + body_.step_time;
   }
   const double step_left = std::max(left, 0.0);
   n.stopping[0] = steering::Leg{n.velocity, step_left};
@@ -750,7 +756,9 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
                                      config_.social.min_speed_fraction, 1.0);
   self.stop_distance_m = kLandingReachSteps * body_.step_length;
   if (TargetIsGoal()) self.stands_after_m = std::max((destination_ - root.position).norm(), 1e-3);
-  if (TargetIsGoal() && !unreachable_) self.leaves_after_m = self.stands_after_m;
+  if (TargetIsGoal() && !unreachable_ && desc_.leaves_at_goal) {
+    self.leaves_after_m = self.stands_after_m;
+  }
   return steering::ChooseSocialStep(self, neighbours_, max_turn, config_.social, is_clear);
 }
 

@@ -133,13 +133,22 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       // way to, also if that one slows as much as this walker would: two walkers who both slow to
       // let the other go first would meet where they both dawdle, so one of them (the one with the
       // other on its right, as on the road) takes care of it.
-      const bool gives_way = n.velocity.squaredNorm() > kWalkingSpeed * kWalkingSpeed &&
-                             LeftOf(self.facing).dot(p) < 0.0;
+      const bool walking = n.velocity.squaredNorm() > kWalkingSpeed * kWalkingSpeed;
+      const bool on_right = LeftOf(self.facing).dot(p) < 0.0;
+      const bool gives_way = walking && on_right;
       // Whether they would touch, the other going `other`'s way, before this walker could stand
       // (or before either has reached its goal and left).
       const double until = std::min(horizon, std::min(own_leaves_s, n.leaves_in_s));
       const auto meets = [&](std::span<const Leg> other) {
         return TimeToContact(p, own_path, other, contact) < until;
+      };
+      // One standing on its right about to set off as it does may take its first step any way:
+      // this walker keeps that step's length further off.
+      const auto meets_setting_off = [&] {
+        const double first_step = n.heading_on[0].velocity.norm() * self.step_time_s;
+        const Leg standing{};
+        return first_step > 0.0 &&
+               TimeToContact(p, own_path, std::span(&standing, 1), contact + first_step) < until;
       };
       const auto meets_walking_on = [&](const Vec2& other_velocity) {
         const Leg other_path{other_velocity, n.stands_in_s};
@@ -152,6 +161,7 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
               ? p.dot(closing) > 0.0
               : meets_walking_on(n.velocity) || meets(n.stopping) ||
                     (self.setting_off && meets(n.heading_on)) ||
+                    (self.setting_off && !walking && on_right && meets_setting_off()) ||
                     (gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity));
       *safe = *safe && !unsafe;
     }

@@ -145,6 +145,29 @@ TEST(WalkersTest, FacingAwayInACorridorTurnsOnTheSpot) {
   }
 }
 
+// Eight walkers in a group pass one by one through a door 1.2 m wide (a wall across the way) to
+// places spread out beyond it: no one touches anyone or the wall, and no one is left behind.
+TEST(WalkersTest, AGroupThroughADoorTakesItInTurn) {
+  scene::SceneDesc s = Open({});
+  for (int i = 0; i < 8; ++i) {
+    const double row = static_cast<double>(i / 4);
+    const double file = static_cast<double>(i % 4) - 1.5;
+    s.actors.push_back(Actor("w" + std::to_string(i), {-6.0 - 1.2 * row, 1.2 * file},
+                             {8.0 + 1.2 * row, 1.5 * file}));
+  }
+  // The wall is thin, so it is marked for the route to plan around (the door is its way).
+  s.obstacles = {test_support::BoxObstacle("wall_north", {0, 5.6}, {0.3, 10}, 2, 0.0, true),
+                 test_support::BoxObstacle("wall_south", {0, -5.6}, {0.3, 10}, 2, 0.0, true)};
+  const ScenarioRun r = RunScene(s);
+  ExpectCleanWalk(r);
+  for (int i = 0; i < 8; ++i) {
+    for (int j = i + 1; j < 8; ++j) {
+      EXPECT_GT(LeastGap(r, "w" + std::to_string(i), "w" + std::to_string(j)), 0.0)
+          << i << " and " << j;
+    }
+  }
+}
+
 TEST(WalkersTest, ActorOrderDoesNotChangeTheMeeting) {
   const ScenarioRun a =
       RunScene(Open({Actor("east", {0, 0}, {20, 0.3}), Actor("west", {20, 0}, {0, 0})}));

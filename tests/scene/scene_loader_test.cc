@@ -99,7 +99,7 @@ TEST(ParseScene, ReadsEveryOptionalField) {
           "yaw_deg": -30, "planned": false})",
       R"({"id": "w", "start": [0, 0], "goal": [20, 0], "height": 1.6, "speed": 1.1,
           "waypoints": [[5, -1], [10, 1]], "facing": [0, 1], "start_time": 2.5,
-          "goal_radius": 0.5, "body": {"eye_height": 1.5, "leg_length": 0.85, "foot_length": 0.25,
+          "goal_radius": 0.5, "leaves_at_goal": true, "body": {"eye_height": 1.5, "leg_length": 0.85, "foot_length": 0.25,
                    "shoulder_width": 0.4, "step_length": 0.7, "step_time": 0.55,
                    "step_width": 0}})");
   const Result<SceneDesc> scene = ParseScene(text, std::string(kSource));
@@ -118,6 +118,7 @@ TEST(ParseScene, ReadsEveryOptionalField) {
   EXPECT_EQ(*w.facing, Vec2(0, 1));
   EXPECT_EQ(w.start_time, 2.5);
   EXPECT_EQ(w.goal_radius, 0.5);
+  EXPECT_TRUE(w.leaves_at_goal);
   EXPECT_EQ(w.body.eye_height, 1.5);
   EXPECT_EQ(w.body.leg_length, 0.85);
   EXPECT_EQ(w.body.foot_length, 0.25);
@@ -167,7 +168,7 @@ TEST(ParseScene, RejectsUnknownActorKey) {
                  ErrorCode::kSchema, "/actors/0/sped",
                  {R"(unknown key "sped")",
                   "id, start, goal, height, speed, waypoints, facing, "
-                  "start_time, goal_radius, body"});
+                  "start_time, goal_radius, leaves_at_goal, body"});
 }
 
 TEST(ParseScene, RejectsUnknownBodyKey) {

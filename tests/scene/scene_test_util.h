@@ -102,6 +102,8 @@ inline void ExpectSameScene(const SceneDesc& a, const SceneDesc& b, double toler
     ASSERT_EQ(p.facing.has_value(), q.facing.has_value());
     if (p.facing.has_value()) ExpectSameVec(*p.facing, *q.facing, tolerance);
     EXPECT_NEAR(p.start_time, q.start_time, tolerance);
+    EXPECT_NEAR(p.goal_radius, q.goal_radius, tolerance);
+    EXPECT_EQ(p.leaves_at_goal, q.leaves_at_goal);
     ExpectSameOptional(p.body.eye_height, q.body.eye_height, tolerance);
     ExpectSameOptional(p.body.leg_length, q.body.leg_length, tolerance);
     ExpectSameOptional(p.body.foot_length, q.body.foot_length, tolerance);

@@ -48,6 +48,8 @@ SceneDesc EveryField() {
   walker.waypoints = {{5, -1}, {10, 1}};
   walker.facing = Vec2(0, 1);
   walker.start_time = 2.5;
+  walker.goal_radius = 0.5;
+  walker.leaves_at_goal = true;
   walker.body.leg_length = 0.85;
   walker.body.step_width = 0;
   scene.actors = {walker};
@@ -110,6 +112,8 @@ TEST(SceneToJson, WritesKeysInDesignOrderWithTwoSpaceIndent) {
       "waypoints": [[5, -1], [10, 1]],
       "facing": [0, 1],
       "start_time": 2.5,
+      "goal_radius": 0.5,
+      "leaves_at_goal": true,
       "body": {
         "leg_length": 0.85,
         "step_width": 0

@@ -242,6 +242,9 @@ TEST(SteerSuiteMapping, AgentBecomesActorWithWaypointsAndGoal) {
   EXPECT_EQ(a.height, 1.75);
   EXPECT_EQ(a.speed, 1.1);  // the first goal's desiredSpeed
   EXPECT_EQ(a.start_time, 0.0);
+  // Arrived within its own radius, and gone from the case, as SteerBench counts it.
+  EXPECT_EQ(a.goal_radius, 0.5);
+  EXPECT_TRUE(a.leaves_at_goal);
 }
 
 TEST(SteerSuiteMapping, SpeedIsClampedIntoTheActorRange) {

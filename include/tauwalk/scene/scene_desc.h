@@ -50,6 +50,9 @@ struct ActorDesc {
   double start_time = 0.0;      // When the actor starts walking. [s] [>= 0]
   // It has arrived once its pelvis stands within this of the goal. [m] [> 0, <= 5]
   double goal_radius = kDefaultGoalRadiusM;
+  // Once arrived it leaves the scene for the others, as SteerSuite's agents do; otherwise it stands
+  // at its goal, in the others' way like anyone standing.
+  bool leaves_at_goal = false;
   BodyOverrides body;
 };
 
