@@ -20,13 +20,13 @@ endif()
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(TinyGLTF CONFIG REQUIRED)
+find_package(fmt REQUIRED CONFIG)  # report.html's number formatting (io), and the CLI.
 
 include(cmake/TauwalkModule.cmake)
 
 add_subdirectory(src)
 if(TAUWALK_BUILD_APPS)
   find_package(CLI11 REQUIRED CONFIG)
-  find_package(fmt REQUIRED CONFIG)
   add_subdirectory(apps)
 endif()
 if(TAUWALK_BUILD_TESTS)

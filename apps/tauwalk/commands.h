@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tauwalk/animation/pose_synthesis.h"
+#include "tauwalk/io/report_html.h"
 #include "tauwalk/sim/sim_config.h"
 
 namespace tauwalk::cli {
@@ -21,7 +22,8 @@ struct RunOptions {
 };
 
 // `tauwalk run [SCENE] [-o DIR] ...`: simulates, evaluates, animates, writes trace.json,
-// metrics.json, scene.json, <actor>.bvh for every actor and scene.glb to DIR, prints a summary.
+// metrics.json, scene.json, report.html, <actor>.bvh for every actor and scene.glb to DIR, prints
+// a summary.
 int RunCommand(const RunOptions& options);
 
 // `tauwalk validate FILE...`: every error of every file; "FILE: ok (...)" for the good ones.
@@ -48,6 +50,12 @@ std::string FormatRealismTable(const std::string& metrics_json, const std::strin
 // For `tauwalk run`'s summary: a heading line, then per actor how many figures are within the
 // human ranges and which are not. Each line ends in a newline; empty for unreadable metrics.
 std::string FormatRealismSummary(const std::string& metrics_json, const std::string& trace_json);
+
+// The same figures and judgements as FormatRealismTable, as rows for report.html (one table per
+// actor of the metrics, in their order). Empty when the metrics are not a tauwalk.metrics/1
+// document.
+std::vector<io::ReportRealismTable> RealismTables(const std::string& metrics_json,
+                                                  const std::string& trace_json);
 
 // The names SceneCommand accepts.
 std::vector<std::string> BuiltinSceneNames();

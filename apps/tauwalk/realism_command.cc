@@ -348,6 +348,30 @@ std::string FormatRealismSummary(const std::string& metrics_json, const std::str
   return out;
 }
 
+std::vector<io::ReportRealismTable> RealismTables(const std::string& metrics_json,
+                                                  const std::string& trace_json) {
+  const Json metrics = Json::parse(metrics_json, nullptr, false);
+  const Json trace = Json::parse(trace_json, nullptr, false);
+  std::vector<io::ReportRealismTable> tables;
+  if (metrics.is_discarded() || !metrics.contains("actors") || !metrics["actors"].is_array()) {
+    return tables;
+  }
+  for (const Json& actor : metrics["actors"]) {
+    if (!actor.is_object()) continue;
+    const std::vector<Row> rows = ActorRows(actor, trace.is_discarded() ? nullptr : &trace);
+    const Tally tally = Count(rows);
+    io::ReportRealismTable table;
+    table.actor = actor.value("id", std::string("?"));
+    table.within = tally.within;
+    table.judged = tally.judged;
+    for (const Row& r : rows) {
+      table.rows.push_back({r.figure, r.measured, r.reference, r.status, r.source});
+    }
+    tables.push_back(std::move(table));
+  }
+  return tables;
+}
+
 int RealismCommand(const RealismOptions& options) {
   const std::optional<Json> metrics = LoadMetrics(options.dir);
   if (!metrics) return kExitBadInput;

@@ -18,6 +18,7 @@
 #include "tauwalk/io/gltf.h"
 #include "tauwalk/io/metrics_json.h"
 #include "tauwalk/io/output_dir.h"
+#include "tauwalk/io/report_html.h"
 #include "tauwalk/io/trace_json.h"
 #include "tauwalk/scene/scene_loader.h"
 #include "tauwalk/sim/simulation.h"
@@ -103,7 +104,8 @@ int RunCommand(const RunOptions& options) {
   std::vector<io::OutputFile> bvh_files;
   std::vector<io::GltfActor> animated;
   std::vector<eval::AnimationMetrics> animation_metrics;
-  std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "scene.glb"};
+  std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "report.html",
+                                    "scene.glb"};
   for (const sim::ActorRecord& actor : run->actors) {
     if (!options.animate) break;
     io::GltfActor a;
@@ -120,6 +122,9 @@ int RunCommand(const RunOptions& options) {
       {"trace.json", trace_json},
       {"metrics.json", metrics_json},
       {"scene.json", WithNewline(scene::SceneToJson(scene.value()))},
+      // The realism rows are read back from metrics.json, as `tauwalk realism DIR` reads them.
+      {"report.html", io::ReportToHtml(world, run.value(), metrics, &steerbench,
+                                       RealismTables(metrics_json, trace_json))},
   };
   for (io::OutputFile& file : bvh_files) files.push_back(std::move(file));
   if (options.animate) {

@@ -582,4 +582,15 @@ RunMetrics Evaluate(const world::World& world, const sim::RunRecord& run) {
   return metrics;
 }
 
+const ActorMetrics* FindActorMetrics(const RunMetrics& metrics, std::size_t index,
+                                     const std::string& id) {
+  if (index < metrics.actors.size() && metrics.actors[index].id == id) {
+    return &metrics.actors[index];
+  }
+  for (const ActorMetrics& actor : metrics.actors) {
+    if (actor.id == id) return &actor;
+  }
+  return nullptr;
+}
+
 }  // namespace tauwalk::eval

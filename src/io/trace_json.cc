@@ -78,19 +78,6 @@ Json CrossingJson(const world::World& world, const sim::ActorRecord& actor,
   return json;
 }
 
-// The metrics of the actor at `index` of the run. eval::Evaluate keeps the run's order; the name is
-// checked so that metrics of another run (or reordered ones) are matched by actor, not by position.
-const eval::ActorMetrics* FindMetrics(const eval::RunMetrics& metrics, std::size_t index,
-                                      const std::string& name) {
-  if (index < metrics.actors.size() && metrics.actors[index].id == name) {
-    return &metrics.actors[index];
-  }
-  for (const eval::ActorMetrics& actor : metrics.actors) {
-    if (actor.id == name) return &actor;
-  }
-  return nullptr;
-}
-
 Json ActorJson(const world::World& world, const sim::ActorRecord& actor,
                const eval::ActorMetrics* measured) {
   Json footsteps = Json::array();
@@ -130,7 +117,7 @@ std::string TraceToJson(const world::World& world, const sim::RunRecord& run,
   Json actors = Json::array();
   for (std::size_t i = 0; i < run.actors.size(); ++i) {
     const sim::ActorRecord& actor = run.actors[i];
-    actors.push_back(ActorJson(world, actor, FindMetrics(metrics, i, actor.name)));
+    actors.push_back(ActorJson(world, actor, eval::FindActorMetrics(metrics, i, actor.name)));
   }
   Json json = Json::object();
   json["format"] = kTraceFormat;

@@ -13,8 +13,8 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // The built-in street has one actor, "walker".
-const std::set<std::string> kOutputFiles = {"metrics.json", "scene.glb", "scene.json", "trace.json",
-                                            "walker.bvh"};
+const std::set<std::string> kOutputFiles = {"metrics.json", "report.html", "scene.glb",
+                                            "scene.json",   "trace.json",  "walker.bvh"};
 
 using RunCommandTest = CliTest;
 
@@ -39,10 +39,34 @@ TEST_F(RunCommandTest, NoAnimationWritesTheLocomotionOnly) {
   const CliResult result = Tauwalk({"run", "-o", "out", "--no-animation", "--quiet"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(Entries(work() / "out"),
-            (std::set<std::string>{"metrics.json", "scene.json", "trace.json"}));
+            (std::set<std::string>{"metrics.json", "report.html", "scene.json", "trace.json"}));
   const Json metrics = Json::parse(ReadFile(work() / "out" / "metrics.json"));
   EXPECT_FALSE(metrics["actors"][0].contains("animation"));
   EXPECT_TRUE(metrics.contains("steerbench"));
+}
+
+TEST_F(RunCommandTest, WritesASelfContainedReport) {
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out"}).exit_code, 0);
+  const std::string html = ReadFile(work() / "out" / "report.html");
+  const Json trace = Json::parse(ReadFile(work() / "out" / "trace.json"));
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  for (const char* banned : {"http://", "https://", "src=", "<link"}) {
+    EXPECT_EQ(html.find(banned), std::string::npos) << banned;
+  }
+  EXPECT_NE(html.find("<h1>tauwalk run: street</h1>"), std::string::npos);
+  // Every footstep of the trace has its mark, and the realism table is the one realism prints.
+  std::size_t marks = 0;
+  for (const char* mark : {"<path class=\"fl\"", "<path class=\"fr\""}) {
+    for (std::size_t at = html.find(mark); at != std::string::npos; at = html.find(mark, at + 1)) {
+      ++marks;
+    }
+  }
+  EXPECT_EQ(marks, trace["actors"][0]["footsteps"].size());
+  const CliResult realism = Tauwalk({"realism", "out"});
+  ASSERT_EQ(realism.exit_code, 0) << realism.err;
+  const std::string first_line = realism.out.substr(0, realism.out.find('\n'));
+  EXPECT_NE(html.find(first_line), std::string::npos) << first_line;
+  EXPECT_NE(html.find("SteerBench"), std::string::npos);
 }
 
 TEST_F(RunCommandTest, DefaultOutputFolderIsOut) {
@@ -60,7 +84,7 @@ TEST_F(RunCommandTest, WrittenSceneValidates) {
 TEST_F(RunCommandTest, TwoRunsGiveIdenticalFiles) {
   ASSERT_EQ(Tauwalk({"run", "-q", "-o", "first"}).exit_code, 0);
   ASSERT_EQ(Tauwalk({"run", "-q", "-o", "second"}).exit_code, 0);
-  for (const std::string name : {"trace.json", "metrics.json", "scene.json"}) {
+  for (const std::string name : {"trace.json", "metrics.json", "scene.json", "report.html"}) {
     const std::string first = ReadFile(work() / "first" / name);
     EXPECT_FALSE(first.empty()) << name;
     EXPECT_EQ(first, ReadFile(work() / "second" / name)) << name;

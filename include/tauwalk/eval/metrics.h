@@ -123,6 +123,12 @@ struct RunMetrics {
   Summary trail_clearance_m;
 };
 
+// The metrics of the actor at `index` of a run, whose scene id is `id`. Evaluate keeps the run's
+// order; the id is checked, so that metrics of another run (or reordered ones) are matched by
+// actor, not by position. nullptr when no actor has that id.
+const ActorMetrics* FindActorMetrics(const RunMetrics& metrics, std::size_t index,
+                                     const std::string& id);
+
 // Measures every actor of `run` in `world`. Same input, same output.
 RunMetrics Evaluate(const world::World& world, const sim::RunRecord& run);
 

@@ -1,0 +1,72 @@
+// report.html (docs/formats.md): one self-contained page that shows a person what the actors of a
+// run did and why: a title block, a top-down map drawn to scale (obstacles coloured by what was
+// done with them, routes, every footprint, the decisions), the realism tables and the SteerBench
+// scores. Inline SVG and CSS only: no script, no external file, no URL.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tauwalk/eval/metrics.h"
+#include "tauwalk/eval/steerbench.h"
+#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/world/world.h"
+
+namespace tauwalk::io {
+
+// One figure of an actor's realism table, as `tauwalk realism DIR` prints it (already formatted).
+struct ReportRealismRow {
+  std::string figure;     // "Walking speed"
+  std::string measured;   // "1.33 m/s"; "-" when the run has nothing to measure
+  std::string reference;  // "1.27–1.46 m/s"
+  std::string status;     // "within", "outside" or "n/a"
+  std::string source;     // The row of human-locomotion-data.md it comes from.
+};
+
+// One actor's realism table. The report only lays it out; the figures and their judgement come
+// from whoever judges them (the CLI reads them back from metrics.json, as `tauwalk realism` does).
+struct ReportRealismTable {
+  std::string actor;  // The actor's scene id.
+  int within = 0;     // Figures within the human range.
+  int judged = 0;     // Figures that had something to measure.
+  std::vector<ReportRealismRow> rows;
+};
+
+struct ReportOptions {
+  // Decision labels are drawn on the map for the first this many actors only (a crowd's labels
+  // would cover the map and bloat the file). [>= 0]
+  int labelled_actors = 20;
+  // Full realism tables for the first this many actors; the others get one tally line each. [>= 0]
+  int detailed_realism_actors = 20;
+  // At most this many footprint marks: actors get a mark per footstep, in order, while the total
+  // stays within it; the rest show the path their feet walked as one line. 50000 marks are about
+  // 3 MB, so that a run of 1000 actors stays under 5 MB. [>= 0]
+  int max_footprints = 50000;
+  // The map's scale. [px per m] [> 0]; the map is at most max_map_px wide or tall at this scale,
+  // else it is scaled down to fit (the scale bar says the scale used).
+  double px_per_m = 40.0;
+  double max_map_px = 1800.0;
+};
+
+// The page, as UTF-8 bytes. Same input, same bytes: fixed number formatting (coordinates in the
+// map rounded to 1 cm), no time stamps, no locale. Text from the scene (ids) is HTML-escaped.
+// Obstacles are named by their scene id; metrics are matched to the run's actors by id.
+// `steerbench` (nullptr: no scores section) and `realism` (empty: no realism section) are laid out
+// as given. Never throws.
+//
+// The map is a view from above (from +Y) with +X to the right: +Z points down the page, so a
+// walker's left (-Z when walking along +X) is on its left as seen, and positive yaws turn
+// counter-clockwise, as in Blender's top view of scene.glb. Marks carry classes a script or test
+// can count: "fl"/"fr" a left/right footprint (one per footstep), "walked" the path of an actor
+// past the footprint budget, "route" an actor's planned route, "decision" a decision label,
+// "ob step"/"ob around"/"ob planned"/"ob other" an obstacle. Footprints are to scale, but at
+// least 12 px long (up to twice their size); obstacles under 6 px get a ring. The map shows where
+// the actors went and the obstacles met on the way, with 5 m around for the planned ones (which
+// are cut at its edge).
+std::string ReportToHtml(const world::World& world, const sim::RunRecord& run,
+                         const eval::RunMetrics& metrics,
+                         const eval::SteerBenchScores* steerbench = nullptr,
+                         const std::vector<ReportRealismTable>& realism = {},
+                         const ReportOptions& options = {});
+
+}  // namespace tauwalk::io
