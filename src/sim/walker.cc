@@ -39,6 +39,10 @@ constexpr double kWayOutAfterS = 1.0;
 // Among others, a step may be faster than the last by at most this fraction of the walker's
 // speed (about 0.6 m/s^2 at 1.3 m/s): a walker gathers speed over steps. [fraction]
 constexpr double kSpeedUpPerStep = 0.25;
+// At most this many neighbours, the nearest, are weighed for a step: people attend to those
+// around them, not to a whole crowd (RVO2 weighs 10 by default, DetourCrowd 6). No SteerSuite
+// case of up to 20 agents has more.
+constexpr std::size_t kMostNeighbours = 20;
 // How far along the route the walker heads for. [m]
 constexpr double kRouteLookAheadM = 0.8;
 // A route corner the walker is past, on the way to the next, counts as passed within this. [m]
@@ -714,6 +718,21 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
     if (i != self_ && (crowd_[i].position - root.position).squaredNorm() <= range2) {
       neighbours_.push_back(crowd_[i]);
     }
+  }
+  // In a dense crowd only the nearest count, ordered by where they are (not by the actors' order,
+  // so that the choice does not depend on it).
+  if (neighbours_.size() > kMostNeighbours) {
+    const auto nearer = [&](const steering::Neighbour& a, const steering::Neighbour& b) {
+      const double da = (a.position - root.position).squaredNorm();
+      const double db = (b.position - root.position).squaredNorm();
+      if (da != db) return da < db;
+      if (a.position.x() != b.position.x()) return a.position.x() < b.position.x();
+      return a.position.y() < b.position.y();
+    };
+    const auto last = neighbours_.begin() + static_cast<std::ptrdiff_t>(kMostNeighbours);
+    std::nth_element(neighbours_.begin(), last, neighbours_.end(), nearer);
+    neighbours_.erase(last, neighbours_.end());
+    std::sort(neighbours_.begin(), neighbours_.end(), nearer);
   }
   steering::SocialChoice none;
   none.heading = heading;

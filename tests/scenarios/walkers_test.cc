@@ -183,5 +183,30 @@ TEST(WalkersTest, ActorOrderDoesNotChangeTheMeeting) {
   }
 }
 
+// Thirty on a ring crossing to the far side: each weighs only its nearest twenty, chosen by where
+// they are, so the walk is the same whatever the order the actors come in.
+TEST(WalkersTest, ACrowdWalksTheSameInAnyActorOrder) {
+  std::vector<scene::ActorDesc> ring;
+  for (int i = 0; i < 30; ++i) {
+    const double a = 2.0 * kPi * i / 30.0;
+    const Vec2 at(12.0 * std::cos(a), 12.0 * std::sin(a));
+    ring.push_back(Actor("r" + std::to_string(i), at, -at));
+  }
+  scene::SceneDesc forward = Open({});
+  forward.actors = ring;
+  scene::SceneDesc backward = Open({});
+  backward.actors.assign(ring.rbegin(), ring.rend());
+  const ScenarioRun a = RunScene(forward);
+  const ScenarioRun b = RunScene(backward);
+  for (const scene::ActorDesc& actor : ring) {
+    const sim::ActorRecord& x = a.record(actor.id);
+    const sim::ActorRecord& y = b.record(actor.id);
+    ASSERT_EQ(x.footsteps.size(), y.footsteps.size()) << actor.id;
+    for (std::size_t i = 0; i < x.footsteps.size(); ++i) {
+      EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to) << actor.id << " step " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tauwalk::testing
