@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/io_test_data.h"
+#include "support/obstacles.h"
 
 namespace tauwalk::io {
 namespace {
@@ -153,20 +154,8 @@ TEST_F(ReportHtmlTest, ColoursObstaclesByWhatWasDoneWithThem) {
 
 TEST_F(ReportHtmlTest, PlannedAndUntouchedObstacles) {
   scene::SceneDesc scene = testing::MakeTestScene();
-  scene::ObstacleDesc shop;
-  shop.id = "shop";
-  shop.shape = scene::Shape::kBox;
-  shop.center = {10.0, 6.0};
-  shop.size = {12.0, 4.0};
-  shop.height = 6.0;
-  scene::ObstacleDesc bin;
-  bin.id = "bin";
-  bin.shape = scene::Shape::kCylinder;
-  bin.center = {20.0, 3.0};
-  bin.radius = 0.3;
-  bin.height = 1.0;
-  scene.obstacles.push_back(shop);
-  scene.obstacles.push_back(bin);
+  scene.obstacles.push_back(test_support::BoxObstacle("shop", {10.0, 6.0}, {12.0, 4.0}, 6.0));
+  scene.obstacles.push_back(test_support::CylinderObstacle("bin", {20.0, 3.0}, 0.3, 1.0));
   const world::World world(scene);
   const std::string html =
       ReportToHtml(world, testing::MakeTestRun(world), testing::MakeTestMetrics(world));
