@@ -621,6 +621,7 @@ void Walker::PlanNextStep(double t) {
 bool Walker::StepAmongOthers(double t, const RootKey& root, const Vec2& to_target, double most,
                              Vec2* heading, double* speed_fraction, bool* blocked) {
   const Vec2 current = YawToDirection(root.yaw);
+  GatherNeighbours(root);
   steering::SocialChoice social = AvoidWalkers(root, way_out_.value_or(*heading), false);
   Vec2 wanted = to_target.norm() > 1e-6 ? Vec2(to_target.normalized()) : current;
   if (social.stop) way_out_.reset();  // The way out closed too: look afresh.
@@ -710,8 +711,7 @@ void Walker::Wait(double t, const RootKey& root) {
   if (record_.root.empty()) record_.root.push_back(root);
 }
 
-steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& heading,
-                                            bool any_way) {
+void Walker::GatherNeighbours(const RootKey& root) {
   neighbours_.clear();
   const double range2 = config_.social.neighbour_range_m * config_.social.neighbour_range_m;
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
@@ -734,6 +734,10 @@ steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& hea
     neighbours_.erase(last, neighbours_.end());
     std::sort(neighbours_.begin(), neighbours_.end(), nearer);
   }
+}
+
+steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& heading,
+                                            bool any_way) {
   steering::SocialChoice none;
   none.heading = heading;
   if (neighbours_.empty()) return none;

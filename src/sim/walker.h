@@ -55,10 +55,12 @@ class Walker {
   void Start(double t);
   void OnFootfall(double t);
   void PlanNextStep(double t);
-  // The heading and speed fraction of the coming step with the other walkers in view.
+  // The heading and speed fraction of the coming step with the gathered neighbours in view.
   // With `any_way`, every heading is a candidate, not only those a step can turn to: a walker
   // that has stood too long looks for a way out, turning on the spot to take it.
   steering::SocialChoice AvoidWalkers(const RootKey& root, const Vec2& heading, bool any_way);
+  // The others weighed for the coming step (neighbours_), gathered once per step.
+  void GatherNeighbours(const RootKey& root);
   double ChooseStepLength(double t, const RootKey& root, const Vec2& heading, double foot_along);
   void CollectHurdles(double t, const RootKey& root, const Vec2& heading, double foot_along);
   Lock MakeLock(ObstacleId obstacle, int lead_landing, const world::Interval& lateral) const;
