@@ -12,8 +12,16 @@
 #include <string_view>
 #include <vector>
 
+#include "io/report_parts.h"
+
 namespace tauwalk::io {
 namespace {
+
+using report::CodePoints;
+using report::Escape;
+using report::Finite;
+using report::Fixed;
+using report::ObstacleName;
 
 // The map's user unit is the centimetre: every coordinate is an integer, which keeps a crowd's
 // thousands of footprints small and the bytes independent of floating-point printing.
@@ -32,11 +40,6 @@ constexpr double kMinObstaclePx = 6.0;
 // Decision labels tried above and below their point, this many line heights apart at most.
 constexpr int kLabelTries = 16;
 
-// Actor colours, cycled by actor index: distinct hues that read on white and on the obstacle
-// colours.
-constexpr const char* kActorColours[] = {"#1f5fbf", "#c0392b", "#1e8449", "#8e44ad",
-                                         "#d35400", "#117a8b", "#7d6608", "#b03a7a"};
-
 enum class ObstacleFate { kStepOver, kWalkAround, kPlanned, kOther };
 
 const char* FateClass(ObstacleFate fate) {
@@ -53,45 +56,8 @@ const char* FateClass(ObstacleFate fate) {
   return "ob other";
 }
 
-std::string Escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-// A number for people: fixed decimals, "-" when not finite, never "-0.00".
-std::string Fixed(double x, int decimals) {
-  if (!std::isfinite(x)) return "-";
-  std::string text = fmt::format("{:.{}f}", x, decimals);
-  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
-}
-
 // World metres to map units (cm), rounded. Callers skip non-finite points.
 std::int64_t Cm(double metres) { return std::llround(metres * kUnitsPerMetre); }
-
-bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 // The view from above: +X to the right, +Z down the page (world.h, docs/conventions.md: walking
 // along +X, left is -Z, which is then up the page, on the walker's left as seen).
@@ -201,11 +167,6 @@ ObstacleFate FateOf(const Fates& fates, const world::Obstacle& o, std::size_t i)
   if (fates.walked[i] > 0) return ObstacleFate::kWalkAround;
   if (o.planned) return ObstacleFate::kPlanned;
   return ObstacleFate::kOther;
-}
-
-std::string ObstacleName(const world::World& world, ObstacleId id) {
-  if (!id.valid() || id.index() >= world.obstacles().size()) return "?";
-  return world.obstacle(id).name;
 }
 
 // The map's frame: the scene's bounds with a margin, in map units, and the scale on screen.
@@ -364,7 +325,7 @@ void AppendFoot(std::string& out, const sim::Footstep& step, double foot_length)
 void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t index, const Frame& f,
                  bool footprints) {
   out += fmt::format("<g class=\"actor\" style=\"color:{}\"><title>{}</title>\n",
-                     kActorColours[index % std::size(kActorColours)], Escape(actor.name));
+                     report::ActorColour(index), Escape(actor.name));
   std::string points;
   for (const Vec2& corner : actor.route) {
     if (!Finite(corner)) continue;
@@ -468,10 +429,7 @@ void AppendDecisions(std::string& out, const world::World& world, const sim::Run
                       Fixed(d.tau_s, 2), Fixed(d.height_over_leg, 2));
       if (run.actors.size() > 1) text = actor.name + " / " + text;
       // Code points, for the width (τ is one character of two bytes).
-      const std::size_t chars =
-          static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
-            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-          }));
+      const std::size_t chars = CodePoints(text);
       const double width = static_cast<double>(chars) * char_w;
       const double ax = static_cast<double>(MapX(anchor));
       const double ay = static_cast<double>(MapY(anchor));
@@ -695,7 +653,7 @@ std::string ReportToHtml(const world::World& world, const sim::RunRecord& run,
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += fmt::format("<title>tauwalk run: {}</title>\n", scene);
-  out += fmt::format("<style>\n{}</style>\n</head>\n<body>\n", kPageStyle);
+  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, report::kDetailStyle);
   out += fmt::format("<h1>tauwalk run: {}</h1>\n", scene);
   out += fmt::format(
       "<p class=\"facts\"><span>{} {}</span><span>{} of {} reached the goal</span><span>run {} s "
@@ -725,6 +683,8 @@ std::string ReportToHtml(const world::World& world, const sim::RunRecord& run,
   out += "</div>\n";
 
   AppendActorTable(out, run, metrics);
+  report::AppendSideViews(out, world, run, metrics, options);
+  report::AppendTimelines(out, world, run, metrics, options);
   if (steerbench != nullptr) AppendSteerBench(out, *steerbench);
   if (!realism.empty()) AppendRealism(out, realism, options);
   out += "</body>\n</html>\n";
