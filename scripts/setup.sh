@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything tauwalk needs to build and test, from Debian's packages and the npm registry.
 # Idempotent and non-interactive: packages already present are left alone; `apt-get update` runs once,
-# only when something is missing; `npm ci` runs only when the consumers' node_modules is missing or
+# only when something is missing; `npm ci` runs only where a node_modules is missing or
 # older than its lock file.
 set -euo pipefail
 
@@ -11,10 +11,14 @@ packages=(
   build-essential cmake
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtinygltf-dev
   librecast-dev libtinyxml2-dev
+  # `tauwalk view`'s web server.
+  libcpp-httplib-dev pkg-config
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   python3
   # Real consumers of our exports, run by tests/consumers: Blender imports the BVH files.
   blender
+  # The browser the report and viewer tests drive headless (tests/browser, through playwright-core).
+  chromium
 )
 
 missing=()
@@ -39,16 +43,20 @@ else
   echo "setup: all packages present"
 fi
 
-# The npm packages pinned by tools/consumers/package-lock.json (the glTF validator).
-consumers_dir="${root_dir}/tools/consumers"
-if [[ -f "${consumers_dir}/package-lock.json" ]]; then
-  if [[ ! -d "${consumers_dir}/node_modules" ||
-        "${consumers_dir}/package-lock.json" -nt "${consumers_dir}/node_modules" ]]; then
-    echo "setup: npm ci in tools/consumers"
-    (cd "${consumers_dir}" && npm ci --no-audit --no-fund)
+# The npm packages pinned by a folder's package-lock.json, installed into its node_modules.
+npm_ci() {
+  local dir="${root_dir}/$1"
+  [[ -f "${dir}/package-lock.json" ]] || return 0
+  if [[ ! -d "${dir}/node_modules" || "${dir}/package-lock.json" -nt "${dir}/node_modules" ]]; then
+    echo "setup: npm ci in $1"
+    (cd "${dir}" && npm ci --no-audit --no-fund)
     # npm ci may leave the folder's time older than the lock file; mark it as up to date.
-    touch "${consumers_dir}/node_modules"
+    touch "${dir}/node_modules"
   else
-    echo "setup: tools/consumers/node_modules up to date"
+    echo "setup: $1/node_modules up to date"
   fi
-fi
+}
+# The glTF validator and playwright-core, which the tests use to drive Chromium.
+npm_ci tools/consumers
+# three.js, which `tauwalk view` serves to the browser.
+npm_ci viewer

@@ -16,7 +16,8 @@ struct RunOptions {
   std::string output_dir = "out";  // Replaced as a whole when the run succeeds.
   sim::SimConfig config;           // Defaults, with the options given on the command line.
   animation::PoseConfig pose;      // Full-body animation (frame rate).
-  bool quiet = false;              // Nothing on stdout; errors still go to stderr.
+  bool quiet = false;              // Nothing on stdout, no progress bar; errors still go to stderr.
+  bool progress = false;           // A progress bar on stderr even when it is not a terminal.
   // No full-body animation: no BVH, no scene.glb, no posed figures (large crowds, benchmarks).
   bool animate = true;
 };
@@ -56,6 +57,18 @@ std::string FormatRealismSummary(const std::string& metrics_json, const std::str
 // document.
 std::vector<io::ReportRealismTable> RealismTables(const std::string& metrics_json,
                                                   const std::string& trace_json);
+
+struct ViewOptions {
+  std::string dir;                 // The output folder of `tauwalk run`.
+  std::string host = "127.0.0.1";  // Loopback unless told otherwise.
+  int port = 0;                    // 0: a free port, chosen by the system.
+  std::string viewer_dir;          // Empty: $TAUWALK_VIEWER_DIR, else the project's viewer/.
+};
+
+// `tauwalk view DIR`: serves DIR (read-only) and the viewer page on http://HOST:PORT/, prints the
+// address and serves until SIGINT or SIGTERM. Only files of DIR (under /run/), of the viewer
+// (/viewer/) and three.js (/three/) are served; any other request gets 404 and a line on stderr.
+int ViewCommand(const ViewOptions& options);
 
 // The names SceneCommand accepts.
 std::vector<std::string> BuiltinSceneNames();

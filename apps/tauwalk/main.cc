@@ -63,7 +63,10 @@ void AddRunOptions(CLI::App& run, RunOptions& options) {
       ->check(CLI::Range(1.0, 240.0))
       ->check(kFinite)
       ->capture_default_str();
-  run.add_flag("-q,--quiet", options.quiet, "Print nothing on stdout (errors still go to stderr)");
+  run.add_flag("-q,--quiet", options.quiet,
+               "Print nothing on stdout and show no progress bar (errors still go to stderr)");
+  run.add_flag("--progress", options.progress,
+               "Show the progress bar on stderr even when it is not a terminal");
   run.add_flag("!--no-animation", options.animate,
                "Write no BVH, no scene.glb and no posed figures: the locomotion only (crowds)");
 }
@@ -101,6 +104,19 @@ int Main(int argc, char** argv) {
   realism->add_option("dir", realism_options.dir, "Output folder of `tauwalk run`")->required();
   realism->add_flag("--markdown", realism_options.markdown, "Print a Markdown table");
 
+  ViewOptions view_options;
+  CLI::App* view = app.add_subcommand(
+      "view", "Serve a run and the web viewer that plays it on http://127.0.0.1 (read-only)");
+  view->add_option("dir", view_options.dir, "Output folder of `tauwalk run`")->required();
+  view->add_option("--port", view_options.port, "Port to listen on; 0: a free one")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  view->add_option("--host", view_options.host,
+                   "Address to listen on (another than loopback lets other machines see the run)")
+      ->capture_default_str();
+  view->add_option("--viewer-dir", view_options.viewer_dir,
+                   "The viewer's files (default: $TAUWALK_VIEWER_DIR, else the project's viewer/)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -112,6 +128,7 @@ int Main(int argc, char** argv) {
   if (validate->parsed()) return ValidateCommand(validate_files);
   if (scene->parsed()) return SceneCommand(scene_name);
   if (realism->parsed()) return RealismCommand(realism_options);
+  if (view->parsed()) return ViewCommand(view_options);
   return kExitBadInput;  // require_subcommand(1) makes this unreachable.
 }
 

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
+#include "progress_bar.h"
 #include "scene_input.h"
 #include "summary.h"
 #include "tauwalk/animation/pose_synthesis.h"
@@ -86,9 +87,22 @@ int RunCommand(const RunOptions& options) {
   }
 
   const world::World world(scene.value());
-  const Result<sim::RunRecord> run = sim::Simulate(scene.value(), world, options.config);
+  // On stderr, so that stdout keeps only the summary; cleared before the summary is printed.
+  ProgressBar progress(options.progress ? ProgressMode::kAlways
+                       : options.quiet  ? ProgressMode::kNever
+                                        : ProgressMode::kAuto);
+  sim::SimProgressFn on_progress;
+  if (progress.enabled()) {
+    on_progress = [&progress](const sim::SimProgress& p) {
+      progress.Update("simulating", p.actors_done, p.actors,
+                      fmt::format("actors done · {:.1f} s simulated", p.t_s));
+    };
+  }
+  const Result<sim::RunRecord> run =
+      sim::Simulate(scene.value(), world, options.config, on_progress);
   if (!run.ok()) {
     // Simulate fails only on a configuration or body it cannot simulate: bad input.
+    progress.Clear();
     PrintErrors(run.errors());
     return kExitBadInput;
   }
@@ -106,36 +120,48 @@ int RunCommand(const RunOptions& options) {
   std::vector<eval::AnimationMetrics> animation_metrics;
   std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "report.html",
                                     "scene.glb"};
+  std::size_t frames = 0;
   for (const sim::ActorRecord& actor : run->actors) {
     if (!options.animate) break;
+    progress.Update("animating", static_cast<int>(animated.size()),
+                    static_cast<int>(run->actors.size()),
+                    fmt::format("actors posed · {} frames", frames));
     io::GltfActor a;
     a.name = actor.name;
     a.skeleton = animation::MakeSkeleton(actor.body);
     a.clip = animation::SynthesizeClip(actor, a.skeleton, world, options.pose);
     animation_metrics.push_back(eval::MeasureAnimation(a.skeleton, a.clip, actor, world));
     bvh_files.push_back({BvhFileName(actor.name, taken), io::BvhToText(a.skeleton, a.clip)});
+    frames += a.clip.frames.size();
     animated.push_back(std::move(a));
   }
+  progress.Update("writing", 0, 1, fmt::format("{} frames", frames));
   const std::string trace_json = io::TraceToJson(world, run.value(), metrics);
   const std::string metrics_json = io::MetricsToJson(metrics, animation_metrics, &steerbench);
   std::vector<io::OutputFile> files = {
       {"trace.json", trace_json},
       {"metrics.json", metrics_json},
       {"scene.json", WithNewline(scene::SceneToJson(scene.value()))},
-      // The realism rows are read back from metrics.json, as `tauwalk realism DIR` reads them.
+      // The realism rows are read back from metrics.json, as `tauwalk realism DIR` reads them;
+      // the time lines start where the actors saw from (--view-range).
       {"report.html", io::ReportToHtml(world, run.value(), metrics, &steerbench,
-                                       RealismTables(metrics_json, trace_json))},
+                                       RealismTables(metrics_json, trace_json),
+                                       io::ReportOptions{.view_range_m =
+                                                             options.config.perception.range_m})},
   };
   for (io::OutputFile& file : bvh_files) files.push_back(std::move(file));
   if (options.animate) {
     const Result<std::vector<std::uint8_t>> glb = io::WriteGlb(world, animated);
     if (!glb.ok()) {
+      progress.Clear();
       PrintErrors(glb.errors());
       return kExitFailure;
     }
     files.push_back({"scene.glb", std::string(glb->begin(), glb->end())});
   }
-  if (Status written = io::WriteOutputDir(options.output_dir, files); !written.ok()) {
+  const Status written = io::WriteOutputDir(options.output_dir, files);
+  progress.Clear();
+  if (!written.ok()) {
     PrintErrors(written.errors());
     return kExitFailure;
   }

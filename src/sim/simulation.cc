@@ -10,7 +10,7 @@
 namespace tauwalk::sim {
 
 Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
-                           const SimConfig& config) {
+                           const SimConfig& config, const SimProgressFn& progress) {
   if (Status s = ValidateConfig(config); !s.ok()) return s.errors();
   std::vector<body::Body> bodies;
   std::vector<Error> errors;
@@ -63,12 +63,17 @@ Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& wo
   std::int64_t tick = 0;
   double t = 0.0;
   std::vector<steering::Neighbour> crowd(walkers.size());
+  const std::int64_t ticks_per_report = std::max<std::int64_t>(1, std::llround(1.0 / dt));
   for (;;) {
     for (std::size_t i = 0; i < walkers.size(); ++i) crowd[i] = walkers[i].View(t);
-    bool all_done = true;
+    int done = 0;
     for (std::size_t i = 0; i < walkers.size(); ++i) {
       walkers[i].Tick(t, dt, crowd, i);
-      all_done = all_done && walkers[i].done();
+      done += walkers[i].done() ? 1 : 0;
+    }
+    const bool all_done = done == static_cast<int>(walkers.size());
+    if (progress && (all_done || tick % ticks_per_report == 0)) {
+      progress({t, static_cast<int>(walkers.size()), done});
     }
     if (all_done) break;
     ++tick;

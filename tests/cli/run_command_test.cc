@@ -118,6 +118,24 @@ TEST_F(RunCommandTest, QuietPrintsNothing) {
   EXPECT_EQ(result.err, "");
 }
 
+// Off a terminal there is no bar (WritesTraceMetricsAndScene: stderr stays empty) unless asked for;
+// then it goes to stderr through each stage, ends cleared, and stdout is as without it.
+TEST_F(RunCommandTest, ProgressBarOnStderrWhenAskedFor) {
+  const CliResult with_bar = Tauwalk({"run", "--progress", "-o", "a"});
+  ASSERT_EQ(with_bar.exit_code, 0) << with_bar.err;
+  EXPECT_NE(with_bar.err.find("\rsimulating [########################] 1/1 actors done"),
+            std::string::npos)
+      << with_bar.err;
+  EXPECT_NE(with_bar.err.find("\ranimating  ["), std::string::npos) << with_bar.err;
+  EXPECT_NE(with_bar.err.find("frames"), std::string::npos) << with_bar.err;
+  ASSERT_GE(with_bar.err.size(), 4u);
+  EXPECT_EQ(with_bar.err.substr(with_bar.err.size() - 4), "\r\x1b[K");
+  const CliResult without = Tauwalk({"run", "-o", "b"});
+  EXPECT_EQ(LinesStartingWith(with_bar.out, "street").size(),
+            LinesStartingWith(without.out, "street").size());
+  EXPECT_EQ(ReadFile(work() / "a" / "trace.json"), ReadFile(work() / "b" / "trace.json"));
+}
+
 TEST_F(RunCommandTest, BuiltInStreetReachesGoalWithoutContacts) {
   const CliResult result = Tauwalk({"run", "-q", "-o", "out"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
