@@ -143,8 +143,10 @@ try {
                       '//etc/passwd', '/run/%2fetc%2fpasswd', '/run/trace.json%00.html']) {
     check(await get(viewer.port, path) === 404, `${path} is refused with 404`);
   }
-  check((viewer.log.stderr.match(/refused/g) || []).length >= 9,
-        'each refusal is logged on the server\'s stderr');
+  // The log line is written before the answer, but may reach this process after it.
+  const refusals = () => (viewer.log.stderr.match(/^view: refused GET /gm) || []).length;
+  for (let i = 0; i < 40 && refusals() < 9; ++i) await new Promise((r) => setTimeout(r, 50));
+  check(refusals() === 9, `each refusal is logged on the server's stderr (${refusals()} lines)`);
 } finally {
   await close();
   const stopped = await stopViewer(viewer);

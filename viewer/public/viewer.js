@@ -178,9 +178,9 @@ class DecisionLabels {
   }
 }
 
-// The extent of what the actors walked (routes, footsteps, goals) and of the obstacles.
-// [x0, z0, x1, z1]
-function walkedBounds(trace, sceneDesc) {
+// The extent of what the actors walked (routes, footsteps, goals), and with `sceneDesc` of the
+// obstacles too. [x0, z0, x1, z1]
+function walkedBounds(trace, sceneDesc = null) {
   const b = [Infinity, Infinity, -Infinity, -Infinity];
   const add = (p) => {
     b[0] = Math.min(b[0], p[0]); b[1] = Math.min(b[1], p[1]);
@@ -191,7 +191,7 @@ function walkedBounds(trace, sceneDesc) {
     actor.footsteps.forEach((s) => add(s.to));
     add(actor.goal);
   }
-  for (const o of sceneDesc.obstacles) {
+  for (const o of sceneDesc ? sceneDesc.obstacles : []) {
     const r = o.shape === 'box' ? Math.hypot(o.size[0], o.size[1]) / 2 : o.radius;
     add([o.center[0] - r, o.center[1] - r]);
     add([o.center[0] + r, o.center[1] + r]);
@@ -224,9 +224,11 @@ function buildStage(bounds) {
   ground.rotation.x = -Math.PI / 2;
   ground.position.set((bounds[0] + bounds[2]) / 2, 0, (bounds[1] + bounds[3]) / 2);
   scene.add(ground);
-  // One metre squares, to judge step lengths and clearances by eye.
-  const size = Math.ceil(Math.max(sx, sz));
-  const grid = new THREE.GridHelper(size, size, 0x9aa09a, 0xb4b8b0);
+  // One metre squares, to judge step lengths and clearances by eye; coarser on a large ground,
+  // where fine lines would only shimmer.
+  const cell = Math.max(sx, sz) <= 120 ? 1 : 5;
+  const size = cell * Math.ceil(Math.max(sx, sz) / cell);
+  const grid = new THREE.GridHelper(size, size / cell, 0x9aa09a, 0xb4b8b0);
   grid.position.set(ground.position.x, 0.001, ground.position.z);
   scene.add(grid);
   return scene;
@@ -261,8 +263,10 @@ async function main() {
   renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
   ui.view.appendChild(renderer.domElement);
 
-  const bounds = walkedBounds(trace, sceneDesc);
-  const stage = buildStage(bounds);
+  // The ground under everything; the overview camera on what the actors walked (a SteerSuite
+  // case's outer walls can be far away).
+  const stage = buildStage(walkedBounds(trace, sceneDesc));
+  const bounds = walkedBounds(trace);
   stage.add(gltf.scene);
   // A skinned body's bounds are those of its rest pose at the origin: three.js would cull a walker
   // that has walked away from there.
