@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(fmt REQUIRED CONFIG)  # report.html's number formatting (io), and the CLI.
+find_package(Threads REQUIRED)     # The navmesh build and the crowd's steps (std::thread).
 
 include(cmake/TauwalkModule.cmake)
 
@@ -30,7 +31,6 @@ if(TAUWALK_BUILD_APPS)
   # `tauwalk view`'s web server: Debian's cpp-httplib, a compiled library found by pkg-config.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-  find_package(Threads REQUIRED)
   add_subdirectory(apps)
 endif()
 if(TAUWALK_BUILD_TESTS)

@@ -8,3 +8,8 @@ target_compile_definitions(navmesh_bench PRIVATE
 target_link_libraries(navmesh_bench PRIVATE tauwalk::navigation tauwalk::world tauwalk::scene
                                             benchmark::benchmark)
 tauwalk_warnings(navmesh_bench)
+
+add_executable(crowd_bench crowd_bench.cc)
+target_link_libraries(crowd_bench PRIVATE tauwalk::sim tauwalk::scene tauwalk::world
+                                          benchmark::benchmark)
+tauwalk_warnings(crowd_bench)

@@ -63,6 +63,10 @@ void AddRunOptions(CLI::App& run, RunOptions& options) {
       ->check(CLI::Range(1.0, 240.0))
       ->check(kFinite)
       ->capture_default_str();
+  run.add_option("--threads", options.config.threads,
+                 "Threads stepping the actors; 0: one per core (the output is the same for any)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
   run.add_flag("-q,--quiet", options.quiet,
                "Print nothing on stdout and show no progress bar (errors still go to stderr)");
   run.add_flag("--progress", options.progress,

@@ -1,7 +1,11 @@
 #include "tauwalk/scene/builtin_scenes.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <unordered_map>
 #include <utility>
+#include <vector>
 
 namespace tauwalk::scene {
 namespace {
@@ -68,6 +72,135 @@ SceneDesc StreetScene() {
   walker.height = 1.75;
   walker.speed = 1.35;
   scene.actors = {std::move(walker)};
+  return scene;
+}
+
+namespace {
+
+// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator with the same sequence everywhere.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t Next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, 1), from the top 53 bits.
+  double Unit() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Unit(); }
+
+ private:
+  std::uint64_t state_;
+};
+
+// Discs placed so far, hashed on a grid of cells as wide as the largest clearance asked for, to
+// tell quickly whether a new one keeps its distance.
+class Placed {
+ public:
+  explicit Placed(double cell) : cell_(cell) {}
+  bool Clear(const Vec2& p, double radius, double most_radius) const {
+    const int reach = static_cast<int>(std::ceil((radius + most_radius) / cell_));
+    const auto [cx, cz] = Cell(p);
+    for (int dz = -reach; dz <= reach; ++dz) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const auto it = cells_.find(Key(cx + dx, cz + dz));
+        if (it == cells_.end()) continue;
+        for (const auto& [q, r] : it->second) {
+          if ((q - p).norm() < radius + r) return false;
+        }
+      }
+    }
+    return true;
+  }
+  void Add(const Vec2& p, double radius) {
+    const auto [cx, cz] = Cell(p);
+    cells_[Key(cx, cz)].push_back({p, radius});
+  }
+
+ private:
+  std::pair<int, int> Cell(const Vec2& p) const {
+    return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_))};
+  }
+  static std::int64_t Key(int x, int z) {
+    return (static_cast<std::int64_t>(x) << 32) ^ static_cast<std::uint32_t>(z);
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<std::pair<Vec2, double>>> cells_;
+};
+
+constexpr int kTries = 200;              // Places tried for one thing before it is left out.
+constexpr double kBoxHalfDiagonal = 0.7071067811865476;  // Of a 1 m x 1 m box. [m]
+constexpr double kStartSpacing = 1.0;    // Between starts, and from a box's corner. [m]
+
+}  // namespace
+
+SceneDesc CrowdGridScene(const CrowdGridSpec& spec) {
+  SceneDesc scene;
+  scene.name = "grid-" + std::to_string(spec.actors) + "-" + std::to_string(spec.boxes) +
+               (spec.low_obstacles > 0 ? "-" + std::to_string(spec.low_obstacles) : "") + "-s" +
+               std::to_string(spec.seed);
+  SplitMix64 rng(spec.seed);
+  const double half = 0.5 * spec.size_m;
+  const auto anywhere = [&](double margin) {
+    const double x = rng.Uniform(-half + margin, half - margin);
+    const double z = rng.Uniform(-half + margin, half - margin);
+    return Vec2(x, z);
+  };
+
+  // Boxes apart from each other by at least a walker's width, so that no gap is a trap.
+  Placed obstacles(2.0);
+  constexpr double kLargest = 1.5;  // The largest radius added to `obstacles`. [m]
+  for (int i = 0; i < spec.boxes; ++i) {
+    for (int k = 0; k < kTries; ++k) {
+      const Vec2 c = anywhere(2.0);
+      if (!obstacles.Clear(c, kBoxHalfDiagonal + 0.8, kLargest)) continue;
+      obstacles.Add(c, kBoxHalfDiagonal);
+      scene.obstacles.push_back(Box("box_" + std::to_string(i), c, {1.0, 1.0}, 2.0));
+      break;
+    }
+  }
+  for (int i = 0; i < spec.low_obstacles; ++i) {
+    for (int k = 0; k < kTries; ++k) {
+      const Vec2 c = anywhere(2.0);
+      if (!obstacles.Clear(c, 1.5, kLargest)) continue;
+      const double height = rng.Uniform(0.08, 0.2);
+      // Every other one a can, the rest short blocks across a walk (kerb stones, a step).
+      if (i % 2 == 0) {
+        scene.obstacles.push_back(Cylinder("low_" + std::to_string(i), c, kCanRadius, height));
+        obstacles.Add(c, 0.3);
+      } else {
+        const double yaw = rng.Uniform(0.0, 180.0);
+        scene.obstacles.push_back(Box("low_" + std::to_string(i), c, {0.15, 0.6}, height, yaw));
+        obstacles.Add(c, 0.5);
+      }
+      break;
+    }
+  }
+
+  Placed starts(2.0);
+  for (int i = 0; i < spec.actors; ++i) {
+    for (int k = 0; k < kTries; ++k) {
+      const Vec2 start = anywhere(1.0);
+      const double angle = rng.Uniform(0.0, 2.0 * 3.14159265358979323846);
+      const Vec2 goal = start + spec.trip_m * Vec2(std::cos(angle), std::sin(angle));
+      if (std::abs(goal.x()) > half - 1.0 || std::abs(goal.y()) > half - 1.0) continue;
+      if (!obstacles.Clear(start, kStartSpacing, kLargest) ||
+          !obstacles.Clear(goal, kStartSpacing, kLargest) ||
+          !starts.Clear(start, kStartSpacing, kStartSpacing)) {
+        continue;
+      }
+      starts.Add(start, 0.0);
+      ActorDesc actor;
+      actor.id = "a" + std::to_string(i);
+      actor.start = start;
+      actor.goal = goal;
+      actor.speed = spec.speed;
+      scene.actors.push_back(std::move(actor));
+      break;
+    }
+  }
   return scene;
 }
 

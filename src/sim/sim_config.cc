@@ -59,6 +59,10 @@ Status ValidateConfig(const SimConfig& c) {
       errors.push_back(std::move(e));
     }
   }
+  if (c.threads < 0 || c.threads > 256) {
+    errors.push_back(Error{ErrorCode::kInvalidValue, "", "threads",
+                           "expected a value in [0, 256], got " + std::to_string(c.threads)});
+  }
   for (const RangeCheck& r : checks) {
     const bool above_lo = r.lo_open ? r.value > r.lo : r.value >= r.lo;
     if (!std::isfinite(r.value) || !above_lo || r.value > r.hi) {

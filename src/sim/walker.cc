@@ -178,6 +178,16 @@ void Walker::Follow(std::vector<Vec2> corners, const std::vector<bool>& scene_wa
   is_scene_waypoint_.assign(scene_waypoint.begin() + 1,
                             scene_waypoint.begin() + static_cast<std::ptrdiff_t>(end));
   next_waypoint_ = 0;
+  ++route_version_;
+}
+
+Vec2 Walker::WayOn(const Vec2& from) const {
+  WayOnCache& c = way_on_cache_;
+  if (!(c.valid && c.from == from && c.waypoint == next_waypoint_ &&
+        c.route_version == route_version_)) {
+    c = {true, from, next_waypoint_, route_version_, Target(from) - from};
+  }
+  return c.way_on;
 }
 
 void Walker::ReplanFrom(const Vec2& from) {
@@ -237,7 +247,7 @@ steering::Neighbour Walker::View(double t) const {
   if (phase_ == Phase::kStanding) {
     n.position = desc_.start;
     // About to set off: its first step, half a step on toward its way in a step's time.
-    const Vec2 way_on = Target(desc_.start) - desc_.start;
+    const Vec2 way_on = WayOn(desc_.start);
     if (t >= desc_.start_time && way_on.norm() > 1e-6) {
       n.heading_on[0] =
           steering::Leg{(1.0 - kLandingReachSteps) * body_.speed * way_on.normalized()};
@@ -274,7 +284,7 @@ steering::Neighbour Walker::View(double t) const {
                                   step_left + body_.step_time};
   }
   n.heading_on = n.stopping;
-  const Vec2 way_on = Target(segment_end_position_) - segment_end_position_;
+  const Vec2 way_on = WayOn(segment_end_position_);
   if (phase_ == Phase::kWalking && way_on.norm() > 1e-6) {
     const double fastest = std::min(1.0, n.velocity.norm() / body_.speed + kSpeedUpPerStep);
     n.heading_on[1] = steering::Leg{fastest * body_.speed * way_on.normalized(), n.stands_in_s};
@@ -283,9 +293,10 @@ steering::Neighbour Walker::View(double t) const {
 }
 
 void Walker::Tick(double t, double dt, std::span<const steering::Neighbour> crowd,
-                  std::size_t self) {
+                  const CrowdGrid& grid, std::size_t self) {
   if (phase_ == Phase::kDone) return;
   crowd_ = crowd;
+  grid_ = &grid;
   self_ = self;
   if (phase_ == Phase::kStanding) {
     if (t + dt < desc_.start_time) return;
@@ -314,14 +325,15 @@ void Walker::Perceive(double t, double dt) {
   const perception::Eye now = EyeAt(t, heading);
   const perception::Eye before = EyeAt(t - dt, heading);
   // Perceived through the corridor the feet walk: that gives the depth a crossing step must clear.
-  perception::PerceiveAll(world_, before, now, dt, FeetCorridorHalfWidth(), config_.perception,
-                          percepts_, scratch_ids_);
+  // What the route was planned around is known already (the route keeps clear of it): only the
+  // rest is looked out for.
+  perception::PerceiveAll(
+      world_, before, now, dt, FeetCorridorHalfWidth(), config_.perception, percepts_,
+      scratch_ids_, navmesh_ != nullptr ? world::ObstacleSet::kUnplanned : world::ObstacleSet::kAll);
   const double body = (body_.half_width() + config_.steering.side_clearance_m) / body_.eye_height;
   for (const perception::Percept& p : percepts_) {
     const std::size_t i = p.obstacle.index();
     if (verdicts_[i] != Verdict::kNone || !p.tau_s) continue;
-    // What the route was planned around is known already: the route keeps clear of it.
-    if (navmesh_ != nullptr && world_.obstacle(p.obstacle).planned) continue;
     if (*p.tau_s >= config_.affordance.decision_tau_s) continue;
     // Above the knee an obstacle is in the way when it meets the body's corridor (its side plus the
     // clearance kept); below the knee only when it meets the feet's. All read off body-scaled image
@@ -714,26 +726,32 @@ void Walker::Wait(double t, const RootKey& root) {
 void Walker::GatherNeighbours(const RootKey& root) {
   neighbours_.clear();
   const double range2 = config_.social.neighbour_range_m * config_.social.neighbour_range_m;
-  for (std::size_t i = 0; i < crowd_.size(); ++i) {
-    if (i != self_ && (crowd_[i].position - root.position).squaredNorm() <= range2) {
-      neighbours_.push_back(crowd_[i]);
-    }
-  }
-  // In a dense crowd only the nearest count, ordered by where they are (not by the actors' order,
-  // so that the choice does not depend on it).
-  if (neighbours_.size() > kMostNeighbours) {
-    const auto nearer = [&](const steering::Neighbour& a, const steering::Neighbour& b) {
-      const double da = (a.position - root.position).squaredNorm();
-      const double db = (b.position - root.position).squaredNorm();
+  grid_->Near(root.position, config_.social.neighbour_range_m, near_ids_);
+  std::erase_if(near_ids_, [&](std::uint32_t i) {
+    return i == self_ || (crowd_[i].position - root.position).squaredNorm() > range2;
+  });
+  if (near_ids_.size() > kMostNeighbours) {
+    // In a dense crowd only the nearest count, ordered by where they are (not by the actors'
+    // order, so that the choice does not depend on it; two at the very same place by index).
+    const auto nearer = [&](std::uint32_t a, std::uint32_t b) {
+      const Vec2& pa = crowd_[a].position;
+      const Vec2& pb = crowd_[b].position;
+      const double da = (pa - root.position).squaredNorm();
+      const double db = (pb - root.position).squaredNorm();
       if (da != db) return da < db;
-      if (a.position.x() != b.position.x()) return a.position.x() < b.position.x();
-      return a.position.y() < b.position.y();
+      if (pa.x() != pb.x()) return pa.x() < pb.x();
+      if (pa.y() != pb.y()) return pa.y() < pb.y();
+      return a < b;
     };
-    const auto last = neighbours_.begin() + static_cast<std::ptrdiff_t>(kMostNeighbours);
-    std::nth_element(neighbours_.begin(), last, neighbours_.end(), nearer);
-    neighbours_.erase(last, neighbours_.end());
-    std::sort(neighbours_.begin(), neighbours_.end(), nearer);
+    const auto last = near_ids_.begin() + static_cast<std::ptrdiff_t>(kMostNeighbours);
+    std::nth_element(near_ids_.begin(), last, near_ids_.end(), nearer);
+    near_ids_.erase(last, near_ids_.end());
+    std::sort(near_ids_.begin(), near_ids_.end(), nearer);
+  } else {
+    // As a scan of the crowd would meet them.
+    std::sort(near_ids_.begin(), near_ids_.end());
   }
+  for (const std::uint32_t i : near_ids_) neighbours_.push_back(crowd_[i]);
 }
 
 steering::SocialChoice Walker::AvoidWalkers(const RootKey& root, const Vec2& heading,

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "sim/crowd_grid.h"
 #include "tauwalk/body/body.h"
 #include "tauwalk/gait/footstep_planner.h"
 #include "tauwalk/navigation/navmesh.h"
@@ -26,9 +27,11 @@ class Walker {
          const world::World& world, const navigation::NavMesh* navmesh, const SimConfig& config);
 
   // Advances from t to t + dt: perceives at t, decides, then handles every footfall in (t, t + dt].
-  // `crowd` is every actor as it was at t (this one at index `self`): it is only read, so the
-  // update does not depend on the order in which actors are ticked.
-  void Tick(double t, double dt, std::span<const steering::Neighbour> crowd, std::size_t self);
+  // `crowd` is every actor as it was at t (this one at index `self`), `grid` the same hashed by
+  // place: both are only read, so the update does not depend on the order in which actors are
+  // ticked.
+  void Tick(double t, double dt, std::span<const steering::Neighbour> crowd, const CrowdGrid& grid,
+            std::size_t self);
 
   // How this actor shows itself to the others at time t.
   steering::Neighbour View(double t) const;
@@ -73,6 +76,10 @@ class Walker {
   double FeetCorridorHalfWidth() const;
   // Where to head for from `position`: a point a little ahead along the route.
   Vec2 Target(const Vec2& position) const;
+  // Target(from) - from, kept from one call to the next while neither `from` nor the route (its
+  // corners, the next waypoint) changes: View asks every step, and the route's corners lie far
+  // off in memory.
+  Vec2 WayOn(const Vec2& from) const;
   // The route from the start through the waypoints to the goal, as corners to head for.
   void PlanRoute();
   // Plans the leg to the next scene waypoint (or the destination) again from `from`, once others
@@ -96,6 +103,15 @@ class Walker {
   Vec2 destination_ = Vec2::Zero();      // The goal, or the closest reachable point to it.
   bool unreachable_ = false;
   std::size_t next_waypoint_ = 0;
+  std::uint32_t route_version_ = 0;  // Counts the routes followed (Follow).
+  struct WayOnCache {
+    bool valid = false;
+    Vec2 from = Vec2::Zero();
+    std::size_t waypoint = 0;
+    std::uint32_t route_version = 0;
+    Vec2 way_on = Vec2::Zero();
+  };
+  mutable WayOnCache way_on_cache_;  // WayOn's; only this walker's View and Tick touch it.
 
   Phase phase_ = Phase::kStanding;
   double max_time_s_ = 0.0;
@@ -148,6 +164,8 @@ class Walker {
   // Caller-owned buffers reused every update.
   std::vector<perception::Percept> percepts_;
   std::span<const steering::Neighbour> crowd_;  // Valid during Tick.
+  const CrowdGrid* grid_ = nullptr;              // Valid during Tick.
+  std::vector<std::uint32_t> near_ids_;
   std::size_t self_ = 0;
   std::vector<steering::Neighbour> neighbours_;
   std::vector<ObstacleId> scratch_ids_;

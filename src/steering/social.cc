@@ -91,7 +91,18 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
 
   const double yaw = DirectionToYaw(preferred);
   // The cost of a candidate velocity, the least time-to-collision it meets, and whether it is safe.
-  const auto score = [&](const Vec2& direction, double fraction, double* least_tau, bool* safe) {
+  // Past `give_up_above` the candidate cannot be chosen (the cost only grows, term by term, as the
+  // neighbours are added), and the scoring stops there: it then returns a cost above that and
+  // leaves least_tau and safe partial. Once unsafe, a candidate's other neighbours are weighed for
+  // its cost only.
+  const auto score = [&](const Vec2& direction, double fraction, double* least_tau, bool* safe,
+                         double give_up_above) {
+    const double turn = 1.0 - direction.dot(preferred);
+    const double slow = 1.0 - fraction;
+    const double base = config.turn_weight * turn + config.slow_weight * slow * slow;
+    *least_tau = kInfinity;
+    *safe = true;
+    if (base >= give_up_above) return base;
     const double speed = fraction * self.speed;
     const Vec2 velocity = speed * direction;
     const double stands_s = self.stands_after_m / speed;
@@ -109,8 +120,6 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     const std::array<Leg, 2> own_path = {Leg{speed * chord, std::min(step_s, stands_s)},
                                          Leg{velocity, stands_s}};
     double energy = 0.0;
-    *least_tau = kInfinity;
-    *safe = true;
     for (const Neighbour& n : neighbours) {
       const Vec2 p = n.position - position;
       const double distance2 = p.squaredNorm();
@@ -118,16 +127,15 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       const Vec2 closing = velocity - n.velocity;
       const double contact = self.radius + n.radius + config.contact_margin_m;
       const double personal = std::max(self.radius + n.radius + config.personal_space_m, contact);
-      const double contact_tau =
-          TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s, contact);
       // Inside the other's personal space already, the energy goes by the time until the bodies
       // touch, so that the way out still costs less than the way in.
-      const double tau =
-          distance2 > personal * personal
-              ? TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s, personal)
-              : contact_tau;
+      const double tau = TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s,
+                                                 distance2 > personal * personal ? personal
+                                                                                 : contact);
       *least_tau = std::min(*least_tau, tau);
       if (tau < config.max_tau_s) energy += InteractionEnergy(tau, config);
+      if (base + energy >= give_up_above) return base + energy;
+      if (!*safe) continue;
       // Touching already, only moving apart is safe. Otherwise the step must be safe if the other
       // walks on as it goes; and, for a walking neighbour on this walker's right, whom it gives
       // way to, also if that one slows as much as this walker would: two walkers who both slow to
@@ -163,11 +171,9 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
                     (self.setting_off && meets(n.heading_on)) ||
                     (self.setting_off && !walking && on_right && meets_setting_off()) ||
                     (gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity));
-      *safe = *safe && !unsafe;
+      *safe = !unsafe;
     }
-    const double turn = 1.0 - direction.dot(preferred);
-    const double slow = 1.0 - fraction;
-    return config.turn_weight * turn + config.slow_weight * slow * slow + energy;
+    return base + energy;
   };
 
   struct Candidate {
@@ -181,7 +187,7 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
   {
     double least_tau = kInfinity;
     bool safe = true;
-    if (score(preferred, 1.0, &least_tau, &safe) == 0.0 && safe) return choice;
+    if (score(preferred, 1.0, &least_tau, &safe, kInfinity) == 0.0 && safe) return choice;
   }
   // Otherwise it is the first candidate (no turn, at the fastest pace open to this step).
   Candidate cheapest{preferred};
@@ -197,7 +203,11 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       Candidate c{direction,
                   std::min(step > 0.0 ? std::max(step, slowest) : slowest, self.fastest_fraction)};
       bool safe = true;
-      c.cost = score(direction, c.fraction, &c.least_tau, &safe);
+      // Once a safe candidate is in hand, one that costs more cannot be chosen (the cheapest
+      // unsafe one matters only when none is safe).
+      const double give_up_above =
+          std::isfinite(cheapest_safe.cost) ? cheapest_safe.cost - 1e-12 : kInfinity;
+      c.cost = score(direction, c.fraction, &c.least_tau, &safe, give_up_above);
       if (c.cost < cheapest.cost - 1e-12) cheapest = c;
       if (safe && c.cost < cheapest_safe.cost - 1e-12) cheapest_safe = c;
     }

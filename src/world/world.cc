@@ -79,7 +79,6 @@ World::World(const scene::SceneDesc& scene) {
   grid_origin_ = lo;
   grid_w_ = int(columns(cell, extent.x()));
   grid_h_ = int(columns(cell, extent.y()));
-  cells_.assign(std::size_t(grid_w_) * std::size_t(grid_h_), Cell{});
 
   // Compressed rows: count the items per cell, turn counts into offsets, then fill in id order,
   // which leaves every cell's items sorted by id.
@@ -89,33 +88,43 @@ World::World(const scene::SceneDesc& scene) {
     z0 = CellIndex(b.lo.y(), grid_origin_.y(), cell_size_, grid_h_);
     z1 = CellIndex(b.hi.y(), grid_origin_.y(), cell_size_, grid_h_);
   };
-  std::size_t total = 0;
-  for (const Bounds& b : bounds_) {
-    int x0, x1, z0, z1;
-    cell_range(b, x0, x1, z0, z1);
-    for (int z = z0; z <= z1; ++z) {
-      for (int x = x0; x <= x1; ++x) ++cells_[std::size_t(z) * grid_w_ + x].count;
+  // Every obstacle, and the unplanned ones alone (what a walker following a planned route still
+  // has to perceive).
+  const auto build = [&](bool unplanned_only, std::vector<Cell>& cells,
+                         std::vector<ObstacleId>& items) {
+    cells.assign(std::size_t(grid_w_) * std::size_t(grid_h_), Cell{});
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (unplanned_only && obstacles_[i].planned) continue;
+      int x0, x1, z0, z1;
+      cell_range(bounds_[i], x0, x1, z0, z1);
+      for (int z = z0; z <= z1; ++z) {
+        for (int x = x0; x <= x1; ++x) ++cells[std::size_t(z) * grid_w_ + x].count;
+      }
+      total += std::size_t(x1 - x0 + 1) * std::size_t(z1 - z0 + 1);
     }
-    total += std::size_t(x1 - x0 + 1) * std::size_t(z1 - z0 + 1);
-  }
-  TAUWALK_ASSERT(total <= std::numeric_limits<std::uint32_t>::max());
-  std::uint32_t offset = 0;
-  for (Cell& c : cells_) {
-    c.first = offset;
-    offset += c.count;
-    c.count = 0;
-  }
-  cell_items_.resize(total);
-  for (std::size_t i = 0; i < n; ++i) {
-    int x0, x1, z0, z1;
-    cell_range(bounds_[i], x0, x1, z0, z1);
-    for (int z = z0; z <= z1; ++z) {
-      for (int x = x0; x <= x1; ++x) {
-        Cell& c = cells_[std::size_t(z) * grid_w_ + x];
-        cell_items_[c.first + c.count++] = obstacles_[i].id;
+    TAUWALK_ASSERT(total <= std::numeric_limits<std::uint32_t>::max());
+    std::uint32_t offset = 0;
+    for (Cell& c : cells) {
+      c.first = offset;
+      offset += c.count;
+      c.count = 0;
+    }
+    items.resize(total);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (unplanned_only && obstacles_[i].planned) continue;
+      int x0, x1, z0, z1;
+      cell_range(bounds_[i], x0, x1, z0, z1);
+      for (int z = z0; z <= z1; ++z) {
+        for (int x = x0; x <= x1; ++x) {
+          Cell& c = cells[std::size_t(z) * grid_w_ + x];
+          items[c.first + c.count++] = obstacles_[i].id;
+        }
       }
     }
-  }
+  };
+  build(false, cells_, cell_items_);
+  build(true, unplanned_cells_, unplanned_items_);
 }
 
 const Obstacle& World::obstacle(ObstacleId id) const {
@@ -131,11 +140,15 @@ ObstacleId World::Find(std::string_view name) const {
   return *it;
 }
 
-void World::QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>& out) const {
+void World::QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>& out,
+                      ObstacleSet set) const {
   TAUWALK_ASSERT(IsFinite(center));
   TAUWALK_ASSERT(radius >= 0.0);
   out.clear();
-  if (cells_.empty()) return;
+  const std::vector<Cell>& cells = set == ObstacleSet::kAll ? cells_ : unplanned_cells_;
+  const std::vector<ObstacleId>& cell_items =
+      set == ObstacleSet::kAll ? cell_items_ : unplanned_items_;
+  if (cell_items.empty()) return;
   const Vec2 q_lo = center - Vec2::Constant(radius);
   const Vec2 q_hi = center + Vec2::Constant(radius);
   const int x0 = CellIndex(q_lo.x(), grid_origin_.x(), cell_size_, grid_w_);
@@ -144,9 +157,9 @@ void World::QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>
   const int z1 = CellIndex(q_hi.y(), grid_origin_.y(), cell_size_, grid_h_);
   for (int z = z0; z <= z1; ++z) {
     for (int x = x0; x <= x1; ++x) {
-      const Cell& c = cells_[std::size_t(z) * grid_w_ + x];
+      const Cell& c = cells[std::size_t(z) * grid_w_ + x];
       for (std::uint32_t k = c.first; k < c.first + c.count; ++k) {
-        const ObstacleId id = cell_items_[k];
+        const ObstacleId id = cell_items[k];
         const Bounds& b = bounds_[id.index()];
         if (b.lo.x() <= q_hi.x() && b.hi.x() >= q_lo.x() && b.lo.y() <= q_hi.y() &&
             b.hi.y() >= q_lo.y()) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -38,6 +39,79 @@ TEST(StreetScene, PlansTheBuildingsAndMeetsTheFurniture) {
     EXPECT_FALSE(obstacle.planned.has_value()) << obstacle.id;  // left to the default rule
     EXPECT_EQ(IsPlanned(obstacle), buildings.contains(obstacle.id)) << obstacle.id;
   }
+}
+
+TEST(CrowdGridScene, IsValidAndHoldsWhatItWasAskedFor) {
+  CrowdGridSpec spec;
+  spec.actors = 500;
+  spec.boxes = 200;
+  spec.low_obstacles = 40;
+  const SceneDesc scene = CrowdGridScene(spec);
+  EXPECT_EQ(scene.name, "grid-500-200-40-s1");
+  const Status status = ValidateScene(scene, scene.name);
+  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_EQ(scene.actors.size(), 500u);
+  EXPECT_EQ(scene.obstacles.size(), 240u);
+  int boxes = 0;
+  for (const ObstacleDesc& o : scene.obstacles) {
+    EXPECT_LE(std::abs(o.center.x()), 0.5 * spec.size_m);
+    EXPECT_LE(std::abs(o.center.y()), 0.5 * spec.size_m);
+    if (o.id.rfind("box_", 0) == 0) {
+      ++boxes;
+      EXPECT_EQ(o.size, Vec2(1.0, 1.0));
+      EXPECT_EQ(o.height, 2.0);
+      EXPECT_TRUE(IsPlanned(o));  // Routed around, as DetourCrowd's agents route round them.
+    } else {
+      EXPECT_GE(o.height, 0.08);
+      EXPECT_LE(o.height, 0.2);
+      EXPECT_FALSE(IsPlanned(o));  // Met on the way, and stepped over.
+    }
+  }
+  EXPECT_EQ(boxes, 200);
+  for (const ActorDesc& a : scene.actors) {
+    EXPECT_NEAR((a.goal - a.start).norm(), spec.trip_m, 1e-9) << a.id;
+    EXPECT_LE(std::abs(a.goal.x()), 0.5 * spec.size_m);
+    EXPECT_LE(std::abs(a.goal.y()), 0.5 * spec.size_m);
+    EXPECT_EQ(a.speed, spec.speed);
+  }
+}
+
+TEST(CrowdGridScene, StartsKeepTheirDistanceFromEachOtherAndTheBoxes) {
+  CrowdGridSpec spec;
+  spec.actors = 800;
+  spec.boxes = 400;
+  spec.size_m = 80.0;
+  spec.trip_m = 40.0;
+  const SceneDesc scene = CrowdGridScene(spec);
+  ASSERT_GT(scene.actors.size(), 700u);
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    for (std::size_t j = i + 1; j < scene.actors.size(); ++j) {
+      ASSERT_GE((scene.actors[i].start - scene.actors[j].start).norm(), 1.0) << i << " " << j;
+    }
+    for (const ObstacleDesc& o : scene.obstacles) {
+      // 1 m from the box's corner circle.
+      ASSERT_GE((scene.actors[i].start - o.center).norm(), 1.0 + 0.70710678) << i << " " << o.id;
+    }
+  }
+}
+
+TEST(CrowdGridScene, TheSameSpecGivesTheSameSceneAndTheSeedAnother) {
+  CrowdGridSpec spec;
+  spec.actors = 100;
+  spec.boxes = 50;
+  const SceneDesc a = CrowdGridScene(spec);
+  const SceneDesc b = CrowdGridScene(spec);
+  ASSERT_EQ(a.actors.size(), b.actors.size());
+  for (std::size_t i = 0; i < a.actors.size(); ++i) {
+    EXPECT_EQ(a.actors[i].start, b.actors[i].start);
+    EXPECT_EQ(a.actors[i].goal, b.actors[i].goal);
+  }
+  // Pinned: the generator is tauwalk's own, so these are the same on every machine and library.
+  EXPECT_EQ(a.actors[0].start, Vec2(46.753707393523229, 17.593782409768522));
+  spec.seed = 2;
+  const SceneDesc c = CrowdGridScene(spec);
+  EXPECT_NE(a.actors[0].start, c.actors[0].start);
+  EXPECT_EQ(c.name, "grid-100-50-s2");
 }
 
 }  // namespace

@@ -80,10 +80,12 @@ std::optional<Percept> PerceiveObstacle(const world::Obstacle& obstacle, const E
                                         const Eye& now, double dt, double corridor_half_width,
                                         const PerceptionConfig& config);
 
-// Perceives every obstacle of the world in the field of view. `out` and `scratch` are caller-owned
-// and reused across updates (cleared first); percepts come in obstacle-id order.
+// Perceives every obstacle of the world in the field of view (of `set`: a walker whose route was
+// planned around the planned obstacles looks out for the others only). `out` and `scratch` are
+// caller-owned and reused across updates (cleared first); percepts come in obstacle-id order.
 void PerceiveAll(const world::World& world, const Eye& before, const Eye& now, double dt,
                  double corridor_half_width, const PerceptionConfig& config,
-                 std::vector<Percept>& out, std::vector<ObstacleId>& scratch);
+                 std::vector<Percept>& out, std::vector<ObstacleId>& scratch,
+                 world::ObstacleSet set = world::ObstacleSet::kAll);
 
 }  // namespace tauwalk::perception

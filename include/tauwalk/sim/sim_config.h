@@ -24,6 +24,9 @@ struct SimConfig {
   // Kept between a body's side and the planned obstacles a route passes. [m] [0, 2]
   double route_clearance_m = 0.15;
   gait::GaitConfig gait;
+  // Threads stepping the actors; 0: one per hardware thread. The result is the same, byte for
+  // byte, for any count: each step reads only what every actor was at its start. [0, 256]
+  int threads = 1;
 };
 
 // Checks the ranges above; errors name the field.

@@ -12,6 +12,8 @@
 
 namespace tauwalk::world {
 
+enum class ObstacleSet : std::uint8_t { kAll, kUnplanned };
+
 class World {
  public:
   // `scene` must have passed scene::ValidateScene. Obstacle ids are indices in scene order.
@@ -26,8 +28,10 @@ class World {
   // Appends to `out` (caller-owned, cleared first) every obstacle whose footprint may lie within
   // `radius` of `center` (a superset: test the geometry after). Deterministic order: by id, each id
   // once. Allocates only to grow `out`; safe to call from many threads at once.
-  // `center` finite, `radius` [m] [>= 0].
-  void QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>& out) const;
+  // `center` finite, `radius` [m] [>= 0]. With ObstacleSet::kUnplanned, only the obstacles a route
+  // planner does not know (Obstacle::planned false).
+  void QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>& out,
+                 ObstacleSet set = ObstacleSet::kAll) const;
 
  private:
   struct Cell {
@@ -48,6 +52,8 @@ class World {
   int grid_h_ = 0;
   std::vector<Cell> cells_;
   std::vector<ObstacleId> cell_items_;
+  std::vector<Cell> unplanned_cells_;  // The same grid, with the unplanned obstacles only.
+  std::vector<ObstacleId> unplanned_items_;
 };
 
 }  // namespace tauwalk::world

@@ -1,0 +1,128 @@
+#include "tauwalk/sim/crowd.h"
+
+#include <algorithm>
+#include <optional>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "sim/crowd_grid.h"
+#include "sim/step_pool.h"
+#include "sim/walker.h"
+
+namespace tauwalk::sim {
+
+struct Crowd::Impl {
+  Impl(const SimConfig& run_config, int threads) : config(run_config), pool(threads) {}
+
+  const SimConfig config;  // The walkers refer to this copy.
+  std::optional<navigation::NavMesh> navmesh;
+  std::vector<Walker> walkers;
+  // Every actor as the others see it at the step's start, and hashed by place.
+  std::vector<steering::Neighbour> crowd;
+  CrowdGrid grid;
+  StepPool pool;
+  // Fixed steps counted in integers, so that time does not drift with accumulated rounding.
+  std::int64_t tick = 0;
+  double t = 0.0;
+  double last_step_t = 0.0;  // Where the last step began: the run's end once all are done.
+  std::size_t done = 0;
+};
+
+Crowd::Crowd(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Crowd::Crowd(Crowd&&) noexcept = default;
+Crowd& Crowd::operator=(Crowd&&) noexcept = default;
+Crowd::~Crowd() = default;
+
+Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& world,
+                            const SimConfig& config) {
+  if (Status s = ValidateConfig(config); !s.ok()) return s.errors();
+  std::vector<body::Body> bodies;
+  std::vector<Error> errors;
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    const scene::ActorDesc& a = scene.actors[i];
+    Result<body::Body> body = body::MakeBody(a.height, a.speed, a.body);
+    if (!body.ok()) {
+      for (Error e : body.errors()) {
+        e.path = "/actors/" + std::to_string(i) + e.path;
+        errors.push_back(std::move(e));
+      }
+      continue;
+    }
+    bodies.push_back(std::move(body).value());
+  }
+  if (!errors.empty()) return errors;
+
+  const int threads = config.threads > 0
+                          ? config.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto impl = std::make_unique<Impl>(config, threads);
+  // One navigation mesh for the run, kept clear by the widest body plus a margin; built only when
+  // there is something planned to route around.
+  if (std::any_of(world.obstacles().begin(), world.obstacles().end(),
+                  [](const world::Obstacle& o) { return o.planned; })) {
+    std::vector<Vec2> points;
+    double widest = 0.0;
+    for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+      const scene::ActorDesc& a = scene.actors[i];
+      points.push_back(a.start);
+      points.insert(points.end(), a.waypoints.begin(), a.waypoints.end());
+      points.push_back(a.goal);
+      widest = std::max(widest, bodies[i].half_width());
+    }
+    navigation::NavMeshConfig mesh_config = config.navigation;
+    mesh_config.agent_radius = widest + config.route_clearance_m;
+    Result<navigation::NavMesh> built = navigation::NavMesh::Build(world, points, mesh_config);
+    if (!built.ok()) return built.errors();
+    impl->navmesh.emplace(std::move(built).value());
+  }
+  impl->walkers.reserve(scene.actors.size());
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    impl->walkers.emplace_back(ActorId(static_cast<std::uint32_t>(i)), scene.actors[i], bodies[i],
+                               world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
+  }
+  impl->crowd.resize(impl->walkers.size());
+  return Crowd(std::move(impl));
+}
+
+void Crowd::Step() {
+  Impl& s = *impl_;
+  // Two phases: every actor's view at t is taken first, then each actor advances reading only
+  // those views, the world and its own state, so that the result depends neither on the order in
+  // which the actors are updated nor on how they are shared among threads.
+  auto view = [&s](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) s.crowd[i] = s.walkers[i].View(s.t);
+  };
+  s.pool.Run(s.walkers.size(), view);
+  s.grid.Build(s.crowd, s.config.social.neighbour_range_m);
+  auto advance = [&s](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      s.walkers[i].Tick(s.t, s.config.dt_s, s.crowd, s.grid, i);
+    }
+  };
+  s.pool.Run(s.walkers.size(), advance);
+  s.done = static_cast<std::size_t>(
+      std::count_if(s.walkers.begin(), s.walkers.end(), [](const Walker& w) { return w.done(); }));
+  s.last_step_t = s.t;
+  ++s.tick;
+  s.t = static_cast<double>(s.tick) * s.config.dt_s;
+}
+
+double Crowd::time_s() const { return impl_->t; }
+std::size_t Crowd::size() const { return impl_->walkers.size(); }
+std::size_t Crowd::done_count() const { return impl_->done; }
+
+ActorState Crowd::state(std::size_t actor) const {
+  const steering::Neighbour view = impl_->walkers[actor].View(impl_->t);
+  return {view.position, view.velocity, impl_->walkers[actor].done()};
+}
+
+RunRecord Crowd::TakeRecord() {
+  RunRecord run;
+  run.dt_s = impl_->config.dt_s;
+  run.actors.reserve(impl_->walkers.size());
+  for (Walker& w : impl_->walkers) run.actors.push_back(w.TakeRecord(impl_->last_step_t));
+  return run;
+}
+
+}  // namespace tauwalk::sim

@@ -1,0 +1,38 @@
+// Where every actor is, hashed on a uniform grid once per simulation step, so that an actor
+// gathering the others within a range reads a few cells instead of the whole crowd. Private to
+// the sim module.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tauwalk/core/vec.h"
+#include "tauwalk/steering/social.h"
+
+namespace tauwalk::sim {
+
+class CrowdGrid {
+ public:
+  // Hashes `crowd` (positions as they were at the step's start) into cells of `cell_m` [> 0],
+  // grown when the crowd is so spread out that there would be more than a million cells. Reuses
+  // its buffers: no allocation once they have grown to the crowd's size.
+  void Build(std::span<const steering::Neighbour> crowd, double cell_m);
+
+  // Appends to `out` (cleared first) the index of every actor whose cell lies within `range_m`
+  // of `center` — a superset of those within range — row by row, ascending within each cell.
+  // Allocates only to grow `out`.
+  void Near(const Vec2& center, double range_m, std::vector<std::uint32_t>& out) const;
+
+ private:
+  Vec2 origin_ = Vec2::Zero();
+  double cell_ = 1.0;
+  int columns_ = 0;
+  int rows_ = 0;
+  std::vector<std::uint32_t> cell_start_;  // Per cell, into items_; one more at the end.
+  std::vector<std::uint32_t> items_;       // Actor indices, cell by cell, ascending in each.
+  std::vector<std::uint32_t> cell_of_;     // Per actor, its cell.
+  std::vector<std::uint32_t> cell_fill_;   // Build's running end of each cell.
+};
+
+}  // namespace tauwalk::sim
