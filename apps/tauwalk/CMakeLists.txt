@@ -8,6 +8,8 @@ add_executable(tauwalk_cli
   view_command.cc
   served_files.cc
   progress_bar.cc
+  bench_command.cc
+  crowd_compare.cc
   scene_input.cc
   summary.cc
   diagnostics.cc)
@@ -18,5 +20,6 @@ target_compile_definitions(tauwalk_cli PRIVATE TAUWALK_VERSION="${PROJECT_VERSIO
                                                TAUWALK_VIEWER_DIR="${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(tauwalk_cli PRIVATE tauwalk::tauwalk CLI11::CLI11 fmt::fmt
                                           nlohmann_json::nlohmann_json
-                                          PkgConfig::HTTPLIB Threads::Threads)
+                                          PkgConfig::HTTPLIB Threads::Threads
+                                          RecastNavigation::DetourCrowd)
 tauwalk_warnings(tauwalk_cli)

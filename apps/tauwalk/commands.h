@@ -70,6 +70,24 @@ struct ViewOptions {
 // (/viewer/) and three.js (/three/) are served; any other request gets 404 and a line on stderr.
 int ViewCommand(const ViewOptions& options);
 
+struct BenchOptions {
+  // Built-in crowd grids ("grid-<actors>-<boxes>[-<low>][-s<seed>]") or scene files; empty: the
+  // default list (DefaultBenchScenes).
+  std::vector<std::string> scenes;
+  int runs = 3;            // Fresh crowds per scene and system; the median is reported.
+  double seconds = 5.0;    // Simulated time measured, after 2 s of setting off.
+  int threads = 1;         // tauwalk's.
+  bool no_detour = false;  // tauwalk alone.
+  bool markdown = false;
+};
+
+// `tauwalk bench [SCENE...]`: per scene, tauwalk's locomotion layer and DetourCrowd (RecastDemo's
+// settings) stepped on the same mesh: ns per actor-step (median, min-max), actors per 60 Hz
+// frame, setup time, heap per actor, and the quality of what they did (arrived, body overlaps,
+// bumps into boxes), then the ratio of their times.
+int BenchCommand(const BenchOptions& options);
+std::vector<std::string> DefaultBenchScenes();
+
 // The names SceneCommand accepts.
 std::vector<std::string> BuiltinSceneNames();
 

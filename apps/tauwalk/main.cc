@@ -121,6 +121,24 @@ int Main(int argc, char** argv) {
   view->add_option("--viewer-dir", view_options.viewer_dir,
                    "The viewer's files (default: $TAUWALK_VIEWER_DIR, else the project's viewer/)");
 
+  BenchOptions bench_options;
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Time tauwalk's locomotion layer against DetourCrowd on crowd scenes");
+  bench->add_option("scenes", bench_options.scenes,
+                    "grid-<actors>-<boxes>[-<low obstacles>][-s<seed>] or scene files "
+                    "(default: the grids of docs/benchmarks.md)");
+  bench->add_option("--runs", bench_options.runs, "Runs per scene and system (median reported)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  bench->add_option("--seconds", bench_options.seconds, "Simulated seconds measured per run")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  bench->add_option("--threads", bench_options.threads, "tauwalk's threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  bench->add_flag("--no-detour", bench_options.no_detour, "Run tauwalk alone");
+  bench->add_flag("--markdown", bench_options.markdown, "Print a Markdown table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -133,6 +151,7 @@ int Main(int argc, char** argv) {
   if (scene->parsed()) return SceneCommand(scene_name);
   if (realism->parsed()) return RealismCommand(realism_options);
   if (view->parsed()) return ViewCommand(view_options);
+  if (bench->parsed()) return BenchCommand(bench_options);
   return kExitBadInput;  // require_subcommand(1) makes this unreachable.
 }
 

@@ -1,6 +1,6 @@
 # Recast/Detour from Debian's librecast-dev (no CMake config of its own): cmake/FindRecastNavigation.
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
-find_package(RecastNavigation REQUIRED COMPONENTS Recast Detour)
+find_package(RecastNavigation REQUIRED COMPONENTS Recast Detour DetourCrowd)
 find_package(Threads REQUIRED)
 
 tauwalk_module(navigation

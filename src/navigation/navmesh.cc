@@ -390,6 +390,11 @@ const NavMeshConfig& NavMesh::config() const {
   return state_->config;
 }
 
+const dtNavMesh* NavMesh::detour_mesh() const {
+  TAUWALK_ASSERT(state_);
+  return state_->mesh.get();
+}
+
 const NavMeshStats& NavMesh::stats() const {
   TAUWALK_ASSERT(state_);
   return state_->stats;

@@ -17,6 +17,8 @@
 #include "tauwalk/navigation/route.h"
 #include "tauwalk/world/world.h"
 
+class dtNavMesh;  // Detour's, for the DetourCrowd comparison only (detour_mesh).
+
 namespace tauwalk::navigation {
 
 struct NavMeshState;  // Detour's mesh and queries, private to src/navigation.
@@ -106,6 +108,10 @@ class NavMesh {
   // Every polygon of the mesh as its outline (counter-clockwise seen from above, y up), tile by
   // tile in a fixed order: for debug drawing and reports. [m] [world, (x, z)]
   std::vector<std::vector<Vec2>> Polygons() const;
+
+  // Detour's mesh itself, so that `tauwalk bench` can run DetourCrowd on the very mesh tauwalk
+  // routes on. Nothing else should need it: routes come from FindRoute.
+  const dtNavMesh* detour_mesh() const;
 
  private:
   explicit NavMesh(std::unique_ptr<NavMeshState> state);

@@ -1,0 +1,281 @@
+#include "crowd_compare.h"
+
+#include <DetourCrowd.h>
+#include <DetourNavMesh.h>
+#include <DetourNavMeshQuery.h>
+#include <malloc.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "tauwalk/body/body.h"
+#include "tauwalk/navigation/navmesh.h"
+#include "tauwalk/sim/crowd.h"
+#include "tauwalk/world/world.h"
+
+namespace tauwalk::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSampleEverySteps = 6;     // 10 Hz at 60 Hz.
+constexpr double kArrivedWithinM = 0.5;
+constexpr double kKneeHeightM = 0.5;     // Boxes above this are bumped into, not stepped over.
+// DetourCrowd as the figures were measured: RecastDemo's crowd tool, agents of 0.3 m at
+// 1.4 m/s.
+constexpr float kDetourRadius = 0.3f;
+constexpr float kDetourHeight = 2.0f;
+constexpr float kDetourMaxAcceleration = 8.0f;
+constexpr float kDetourSpeed = 1.4f;
+
+std::size_t HeapInUse() { return mallinfo2().uordblks; }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Counts, from positions sampled over time, the onsets of two bodies overlapping and of a body
+// entering a box taller than the knee.
+class QualityMeter {
+ public:
+  QualityMeter(const world::World& world, std::vector<double> radii)
+      : world_(world), radii_(std::move(radii)), in_box_(radii_.size(), false) {
+    for (const double r : radii_) largest_ = std::max(largest_, r);
+  }
+
+  void Sample(const std::vector<Vec2>& positions) {
+    // Bodies, hashed on cells as wide as the widest pair of them.
+    const double cell = std::max(2.0 * largest_, 1e-3);
+    cells_.clear();
+    for (std::size_t i = 0; i < positions.size(); ++i) cells_[Key(positions[i], cell, 0, 0)].push_back(i);
+    now_.clear();
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells_.find(Key(positions[i], cell, dx, dz));
+          if (it == cells_.end()) continue;
+          for (const std::size_t j : it->second) {
+            if (j <= i) continue;
+            const double reach = radii_[i] + radii_[j];
+            if ((positions[i] - positions[j]).squaredNorm() < reach * reach) {
+              const std::uint64_t pair = (std::uint64_t(i) << 32) | std::uint64_t(j);
+              now_.insert(pair);
+              if (!before_.contains(pair)) ++overlaps_;
+            }
+          }
+        }
+      }
+    }
+    std::swap(now_, before_);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      world_.QueryDisc(positions[i], radii_[i], ids_);
+      bool inside = false;
+      for (const ObstacleId id : ids_) {
+        const world::Obstacle& o = world_.obstacle(id);
+        inside = inside || (o.height > kKneeHeightM && world::DistanceTo(o, positions[i]) < radii_[i]);
+      }
+      if (inside && !in_box_[i]) ++hits_;
+      in_box_[i] = inside;
+    }
+  }
+
+  long overlaps() const { return overlaps_; }
+  long hits() const { return hits_; }
+
+ private:
+  static std::int64_t Key(const Vec2& p, double cell, int dx, int dz) {
+    const auto x = static_cast<std::int64_t>(std::floor(p.x() / cell)) + dx;
+    const auto z = static_cast<std::int64_t>(std::floor(p.y() / cell)) + dz;
+    return (x << 32) ^ (z & 0xffffffff);
+  }
+
+  const world::World& world_;
+  std::vector<double> radii_;
+  double largest_ = 0.0;
+  std::vector<bool> in_box_;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
+  std::unordered_set<std::uint64_t> before_, now_;
+  std::vector<ObstacleId> ids_;
+  long overlaps_ = 0;
+  long hits_ = 0;
+};
+
+CrowdQuality Judge(const QualityMeter& meter, const std::vector<Vec2>& positions,
+                   const scene::SceneDesc& scene) {
+  CrowdQuality q;
+  q.actors = static_cast<int>(scene.actors.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if ((positions[i] - scene.actors[i].goal).norm() <= kArrivedWithinM) ++q.arrived;
+  }
+  const double n = std::max(1, q.actors);
+  q.overlaps_per_actor = static_cast<double>(meter.overlaps()) / n;
+  q.obstacle_hits_per_actor = static_cast<double>(meter.hits()) / n;
+  return q;
+}
+
+// The steps of one run: `step` advances the crowd, `positions` reads it; the first run also
+// judges it (sampling outside the timed steps).
+template <typename StepFn, typename PositionsFn>
+double TimeRun(const BenchSpec& spec, std::size_t actors, StepFn&& step, PositionsFn&& positions,
+               QualityMeter* meter) {
+  for (int i = 0; i < spec.warmup_steps; ++i) step();
+  double ns = 0.0;
+  for (int i = 0; i < spec.measured_steps; ++i) {
+    const Clock::time_point begin = Clock::now();
+    step();
+    ns += std::chrono::duration<double, std::nano>(Clock::now() - begin).count();
+    if (meter != nullptr && i % kSampleEverySteps == 0) meter->Sample(positions());
+  }
+  return ns / (static_cast<double>(spec.measured_steps) * static_cast<double>(std::max<std::size_t>(actors, 1)));
+}
+
+}  // namespace
+
+double CrowdMeasure::median_ns() const { return Median(ns_per_actor_step); }
+double CrowdMeasure::min_ns() const {
+  return ns_per_actor_step.empty() ? 0.0
+                                   : *std::min_element(ns_per_actor_step.begin(), ns_per_actor_step.end());
+}
+double CrowdMeasure::max_ns() const {
+  return ns_per_actor_step.empty() ? 0.0
+                                   : *std::max_element(ns_per_actor_step.begin(), ns_per_actor_step.end());
+}
+
+CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec) {
+  const world::World world(scene);
+  sim::SimConfig config;
+  config.dt_s = spec.dt_s;
+  config.threads = spec.threads;
+  config.max_time_s = 1e5;  // The bench decides how long.
+  CrowdMeasure m;
+  m.system = "tauwalk";
+  std::vector<double> radii;
+  for (const scene::ActorDesc& a : scene.actors) {
+    radii.push_back(0.5 * body::MakeBody(a.height, a.speed, a.body).value().shoulder_width);
+  }
+  std::vector<Vec2> positions(scene.actors.size());
+  for (int run = 0; run < spec.runs; ++run) {
+    const std::size_t heap_before = HeapInUse();
+    const Clock::time_point begin = Clock::now();
+    Result<sim::Crowd> crowd = sim::Crowd::Create(scene, world, config);
+    if (!crowd.ok()) return m;  // The scene was validated: not reached.
+    if (run == 0) m.setup_s = std::chrono::duration<double>(Clock::now() - begin).count();
+    const auto read = [&]() -> const std::vector<Vec2>& {
+      for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = crowd->state(i).position;
+      return positions;
+    };
+    std::optional<QualityMeter> meter;
+    if (run == 0) meter.emplace(world, radii);
+    m.ns_per_actor_step.push_back(TimeRun(spec, crowd->size(), [&] { crowd->Step(); }, read,
+                                          meter ? &*meter : nullptr));
+    if (run == 0) m.quality = Judge(*meter, read(), scene);
+    // The heap the crowd holds, on the last run (the first one's meter would count too).
+    if (run == spec.runs - 1) {
+      m.bytes_per_actor = static_cast<double>(HeapInUse() - heap_before) /
+                          static_cast<double>(std::max<std::size_t>(crowd->size(), 1));
+    }
+  }
+  return m;
+}
+
+Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const BenchSpec& spec) {
+  const world::World world(scene);
+  std::vector<Vec2> points;
+  for (const scene::ActorDesc& a : scene.actors) {
+    points.push_back(a.start);
+    points.push_back(a.goal);
+  }
+  // The mesh tauwalk routes on (navigation::NavMesh, the same build), kept clear by the agents'
+  // radius.
+  navigation::NavMeshConfig mesh_config;
+  mesh_config.agent_radius = kDetourRadius;
+  const std::size_t heap_before_mesh = HeapInUse();
+  const Clock::time_point mesh_begin = Clock::now();
+  Result<navigation::NavMesh> mesh = navigation::NavMesh::Build(world, points, mesh_config);
+  if (!mesh.ok()) return mesh.errors();
+  // Counted with the crowd's own, as tauwalk's crowd builds its mesh inside.
+  const double mesh_s = std::chrono::duration<double>(Clock::now() - mesh_begin).count();
+  const std::size_t mesh_bytes = HeapInUse() - heap_before_mesh;
+
+  CrowdMeasure m;
+  m.system = "DetourCrowd";
+  const int n = static_cast<int>(scene.actors.size());
+  std::vector<Vec2> positions(static_cast<std::size_t>(n));
+  for (int run = 0; run < spec.runs; ++run) {
+    const std::size_t heap_before = HeapInUse();
+    const Clock::time_point begin = Clock::now();
+    std::unique_ptr<dtCrowd, decltype(&dtFreeCrowd)> crowd(dtAllocCrowd(), &dtFreeCrowd);
+    // dtCrowd::init takes the mesh as mutable; it only queries it.
+    if (!crowd || !crowd->init(std::max(n, 1), kDetourRadius,
+                               const_cast<dtNavMesh*>(mesh->detour_mesh()))) {
+      return Error{ErrorCode::kInvalidValue, "", "", "DetourCrowd could not be set up"};
+    }
+    // RecastDemo's four obstacle avoidance qualities (CrowdTool), the agents using the last.
+    dtObstacleAvoidanceParams params = *crowd->getObstacleAvoidanceParams(0);
+    const int levels[4][3] = {{5, 2, 1}, {5, 2, 2}, {7, 2, 3}, {7, 3, 3}};
+    for (int k = 0; k < 4; ++k) {
+      params.velBias = 0.5f;
+      params.adaptiveDivs = static_cast<unsigned char>(levels[k][0]);
+      params.adaptiveRings = static_cast<unsigned char>(levels[k][1]);
+      params.adaptiveDepth = static_cast<unsigned char>(levels[k][2]);
+      crowd->setObstacleAvoidanceParams(k, &params);
+    }
+    dtCrowdAgentParams ap{};
+    ap.radius = kDetourRadius;
+    ap.height = kDetourHeight;
+    ap.maxAcceleration = kDetourMaxAcceleration;
+    ap.maxSpeed = kDetourSpeed;
+    ap.collisionQueryRange = ap.radius * 12.0f;
+    ap.pathOptimizationRange = ap.radius * 30.0f;
+    ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO |
+                     DT_CROWD_OBSTACLE_AVOIDANCE;
+    ap.obstacleAvoidanceType = 3;
+    ap.separationWeight = 2.0f;
+    const dtNavMeshQuery* query = crowd->getNavMeshQuery();
+    const dtQueryFilter* filter = crowd->getFilter(0);
+    for (const scene::ActorDesc& a : scene.actors) {
+      const float start[3] = {static_cast<float>(a.start.x()), 0.0f, static_cast<float>(a.start.y())};
+      const float goal[3] = {static_cast<float>(a.goal.x()), 0.0f, static_cast<float>(a.goal.y())};
+      const int idx = crowd->addAgent(start, &ap);
+      dtPolyRef ref = 0;
+      float on_mesh[3];
+      if (idx < 0 || dtStatusFailed(query->findNearestPoly(goal, crowd->getQueryHalfExtents(),
+                                                            filter, &ref, on_mesh)) ||
+          ref == 0 || !crowd->requestMoveTarget(idx, ref, on_mesh)) {
+        return Error{ErrorCode::kInvalidValue, "", "/actors/" + a.id,
+                     "DetourCrowd could not place the agent or its target on the mesh"};
+      }
+    }
+    if (run == 0) m.setup_s = mesh_s + std::chrono::duration<double>(Clock::now() - begin).count();
+    const auto read = [&]() -> const std::vector<Vec2>& {
+      for (int i = 0; i < n; ++i) {
+        const float* p = crowd->getAgent(i)->npos;
+        positions[static_cast<std::size_t>(i)] = Vec2(p[0], p[2]);
+      }
+      return positions;
+    };
+    std::optional<QualityMeter> meter;
+    if (run == 0) meter.emplace(world, std::vector<double>(static_cast<std::size_t>(n), kDetourRadius));
+    const float dt = static_cast<float>(spec.dt_s);
+    m.ns_per_actor_step.push_back(TimeRun(spec, static_cast<std::size_t>(n),
+                                          [&] { crowd->update(dt, nullptr); }, read,
+                                          meter ? &*meter : nullptr));
+    if (run == 0) m.quality = Judge(*meter, read(), scene);
+    if (run == spec.runs - 1) {
+      m.bytes_per_actor = static_cast<double>(HeapInUse() - heap_before + mesh_bytes) /
+                          static_cast<double>(std::max(n, 1));
+    }
+  }
+  return m;
+}
+
+}  // namespace tauwalk::cli
