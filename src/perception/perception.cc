@@ -107,9 +107,10 @@ std::optional<Percept> PerceiveObstacle(const world::Obstacle& obstacle, const E
 void PerceiveAll(const world::World& world, const Eye& before, const Eye& now, double dt,
                  double corridor_half_width, const PerceptionConfig& config,
                  std::vector<Percept>& out, std::vector<ObstacleId>& scratch,
-                 world::ObstacleSet set) {
+                 world::ObstacleSet set, double within_m) {
   out.clear();
-  world.QueryDisc(now.position, config.range_m, scratch, set);
+  world.QueryDisc(now.position, within_m < 0.0 ? config.range_m : std::min(within_m, config.range_m),
+                  scratch, set);
   for (const ObstacleId id : scratch) {
     if (std::optional<Percept> p =
             PerceiveObstacle(world.obstacle(id), before, now, dt, corridor_half_width, config)) {

@@ -327,9 +327,20 @@ void Walker::Perceive(double t, double dt) {
   // Perceived through the corridor the feet walk: that gives the depth a crossing step must clear.
   // What the route was planned around is known already (the route keeps clear of it): only the
   // rest is looked out for.
-  perception::PerceiveAll(
-      world_, before, now, dt, FeetCorridorHalfWidth(), config_.perception, percepts_,
-      scratch_ids_, navmesh_ != nullptr ? world::ObstacleSet::kUnplanned : world::ObstacleSet::kAll);
+  const world::ObstacleSet set =
+      navmesh_ != nullptr ? world::ObstacleSet::kUnplanned : world::ObstacleSet::kAll;
+  // Only what may be decided about now need be perceived: an obstacle in the way with τ under the
+  // decision τ. Its near point is then ahead by less than that τ times the approach speed (τ is
+  // the depth over the speed at which it shrinks, and the pelvis covers at most a longest step a
+  // step; bounded here twice over), and within the feet's or the body's corridor plus the
+  // obstacle's own size. Beyond that disc the percept would be dropped.
+  const double fastest = 2.0 * body_.speed * std::max(1.0, config_.gait.max_step_ratio);
+  const double corridor = std::max(FeetCorridorHalfWidth(),
+                                   body_.half_width() + config_.steering.side_clearance_m);
+  const double within = std::hypot(config_.affordance.decision_tau_s * fastest,
+                                   corridor + world_.LargestExtent(set));
+  perception::PerceiveAll(world_, before, now, dt, FeetCorridorHalfWidth(), config_.perception,
+                          percepts_, scratch_ids_, set, within);
   const double body = (body_.half_width() + config_.steering.side_clearance_m) / body_.eye_height;
   for (const perception::Percept& p : percepts_) {
     const std::size_t i = p.obstacle.index();

@@ -46,6 +46,9 @@ World::World(const scene::SceneDesc& scene) {
     const Vec2 slack =
         Vec2::Constant(kBoundsSlack * (1.0 + o.center.cwiseAbs().maxCoeff() + half.maxCoeff()));
     bounds_.push_back({o.center - half - slack, o.center + half + slack});
+    const double extent = (bounds_.back().hi - bounds_.back().lo).norm();
+    largest_extent_ = std::max(largest_extent_, extent);
+    if (!o.planned) largest_unplanned_extent_ = std::max(largest_unplanned_extent_, extent);
   }
 
   by_name_.reserve(n);

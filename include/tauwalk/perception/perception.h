@@ -81,11 +81,12 @@ std::optional<Percept> PerceiveObstacle(const world::Obstacle& obstacle, const E
                                         const PerceptionConfig& config);
 
 // Perceives every obstacle of the world in the field of view (of `set`: a walker whose route was
-// planned around the planned obstacles looks out for the others only). `out` and `scratch` are
-// caller-owned and reused across updates (cleared first); percepts come in obstacle-id order.
+// planned around the planned obstacles looks out for the others only) and within `within_m` of
+// the eye (negative: the perception range). `out` and `scratch` are caller-owned and reused across
+// updates (cleared first); percepts come in obstacle-id order.
 void PerceiveAll(const world::World& world, const Eye& before, const Eye& now, double dt,
                  double corridor_half_width, const PerceptionConfig& config,
                  std::vector<Percept>& out, std::vector<ObstacleId>& scratch,
-                 world::ObstacleSet set = world::ObstacleSet::kAll);
+                 world::ObstacleSet set = world::ObstacleSet::kAll, double within_m = -1.0);
 
 }  // namespace tauwalk::perception

@@ -33,6 +33,11 @@ class World {
   void QueryDisc(const Vec2& center, double radius, std::vector<ObstacleId>& out,
                  ObstacleSet set = ObstacleSet::kAll) const;
 
+  // The largest footprint of `set`: the longest diagonal of an obstacle's bounding box. [m]
+  double LargestExtent(ObstacleSet set) const {
+    return set == ObstacleSet::kAll ? largest_extent_ : largest_unplanned_extent_;
+  }
+
  private:
   struct Cell {
     std::uint32_t first = 0;  // into cell_items_
@@ -52,6 +57,8 @@ class World {
   int grid_h_ = 0;
   std::vector<Cell> cells_;
   std::vector<ObstacleId> cell_items_;
+  double largest_extent_ = 0.0;
+  double largest_unplanned_extent_ = 0.0;
   std::vector<Cell> unplanned_cells_;  // The same grid, with the unplanned obstacles only.
   std::vector<ObstacleId> unplanned_items_;
 };
