@@ -82,6 +82,22 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
                                world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
   }
   impl->crowd.resize(impl->walkers.size());
+  // The ground the actors walk: their starts, waypoints and goals and the obstacles between.
+  if (!scene.actors.empty()) {
+    Vec2 lo = scene.actors[0].start;
+    Vec2 hi = lo;
+    const auto add = [&](const Vec2& p) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    };
+    for (const scene::ActorDesc& a : scene.actors) {
+      add(a.start);
+      add(a.goal);
+      for (const Vec2& w : a.waypoints) add(w);
+    }
+    for (const world::Obstacle& o : world.obstacles()) add(o.center);
+    impl->grid.Cover(lo, hi);
+  }
   return Crowd(std::move(impl));
 }
 

@@ -18,6 +18,10 @@ void CrowdGrid::Build(std::span<const steering::Neighbour> crowd, double cell_m)
     lo = i == 0 ? p : Vec2(lo.cwiseMin(p));
     hi = i == 0 ? p : Vec2(hi.cwiseMax(p));
   }
+  if (covers_) {
+    lo = crowd.empty() ? cover_lo_ : Vec2(lo.cwiseMin(cover_lo_));
+    hi = crowd.empty() ? cover_hi_ : Vec2(hi.cwiseMax(cover_hi_));
+  }
   cell_ = cell_m;
   const Vec2 extent = hi - lo;
   while ((std::floor(extent.x() / cell_) + 1.0) * (std::floor(extent.y() / cell_) + 1.0) >

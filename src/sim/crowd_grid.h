@@ -19,12 +19,24 @@ class CrowdGrid {
   // its buffers: no allocation once they have grown to the crowd's size.
   void Build(std::span<const steering::Neighbour> crowd, double cell_m);
 
+  // Covers at least [lo, hi] from the next Build on, whatever the crowd's own extent: with the
+  // ground the actors walk on known in advance, the cells never grow (and allocate) as the crowd
+  // spreads out.
+  void Cover(const Vec2& lo, const Vec2& hi) {
+    cover_lo_ = lo;
+    cover_hi_ = hi;
+    covers_ = true;
+  }
+
   // Appends to `out` (cleared first) the index of every actor whose cell lies within `range_m`
   // of `center` — a superset of those within range — row by row, ascending within each cell.
   // Allocates only to grow `out`.
   void Near(const Vec2& center, double range_m, std::vector<std::uint32_t>& out) const;
 
  private:
+  bool covers_ = false;
+  Vec2 cover_lo_ = Vec2::Zero();
+  Vec2 cover_hi_ = Vec2::Zero();
   Vec2 origin_ = Vec2::Zero();
   double cell_ = 1.0;
   int columns_ = 0;

@@ -84,6 +84,12 @@ double PathLength(const scene::ActorDesc& desc) {
 
 }  // namespace
 
+// The record is reserved for this many times the steps of the route. [>= 1]
+constexpr double kRecordSpare = 1.5;
+// The others on the grid cells round a walker, before those out of range are dropped: a crowd of
+// about 0.3 people per m² over the 9 cells of 10 m (a denser one grows the buffer, once).
+constexpr std::size_t kNearIdsReserved = 256;
+
 Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
                const world::World& world, const navigation::NavMesh* navmesh,
                const SimConfig& config)
@@ -107,6 +113,21 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   max_time_s_ = config.max_time_s > 0.0
                     ? config.max_time_s
                     : desc.start_time + 30.0 + 3.0 * PathLength(desc) / body.speed;
+  // Room for the walk the route asks for, with some to spare for detours and waits, so that the
+  // record (one footstep and one root key a step) does not grow while the actors walk; and for
+  // the buffers each step fills.
+  double route_length = 0.0;
+  for (std::size_t i = 1; i < route_.size(); ++i) route_length += (route_[i] - route_[i - 1]).norm();
+  const auto steps = static_cast<std::size_t>(kRecordSpare * route_length / body.step_length) + 64;
+  record_.footsteps.reserve(steps);
+  record_.root.reserve(steps);
+  record_.decisions.reserve(16);
+  record_.crossings.reserve(16);
+  neighbours_.reserve(kMostNeighbours);
+  near_ids_.reserve(kNearIdsReserved);
+  percepts_.reserve(64);
+  scratch_ids_.reserve(64);
+  planned_ids_.reserve(64);
 }
 
 Vec2 Walker::Target(const Vec2& position) const {

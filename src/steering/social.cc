@@ -76,7 +76,7 @@ double InteractionEnergy(double tau_s, const SocialConfig& config) {
 
 SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
                               double max_turn_rad, const SocialConfig& config,
-                              const std::function<bool(const Vec2&)>& is_clear) {
+                              FunctionRef<bool(const Vec2&)> is_clear) {
   const Vec2& position = self.position;
   const Vec2& preferred = self.preferred;
   SocialChoice choice;

@@ -7,10 +7,10 @@
 #pragma once
 
 #include <array>
-#include <functional>
 #include <limits>
 #include <span>
 
+#include "tauwalk/core/function_ref.h"
 #include "tauwalk/core/vec.h"
 
 namespace tauwalk::steering {
@@ -126,6 +126,6 @@ struct SocialWalker {
 // within range the preferred walk is returned unchanged.
 SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
                               double max_turn_rad, const SocialConfig& config,
-                              const std::function<bool(const Vec2&)>& is_clear);
+                              FunctionRef<bool(const Vec2&)> is_clear);
 
 }  // namespace tauwalk::steering

@@ -1,0 +1,98 @@
+// The frame loop allocates nothing once a crowd is under way: every operator new of this test
+// program is counted (a program of its own, as it replaces the global allocation functions).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+#include "tauwalk/scene/builtin_scenes.h"
+#include "tauwalk/sim/crowd.h"
+#include "tauwalk/world/world.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// The replacements below are a matched set over malloc/free; GCC, seeing free called where it
+// inlined a library operator delete, would take them for a mismatch.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace tauwalk::sim {
+namespace {
+
+// A block of 200 walkers, 2 m apart, walking 60 m the same way through a field of boxes their
+// routes wind round: each keeps clear of the boxes and of those beside, ahead and behind, as its
+// route crosses theirs.
+scene::SceneDesc BlockThroughBoxes() {
+  scene::SceneDesc s;
+  s.name = "block";
+  for (int i = 0; i < 20; ++i) {
+    scene::ObstacleDesc box;
+    box.id = "box_" + std::to_string(i);
+    box.shape = scene::Shape::kBox;
+    box.center = Vec2(30.0 + 3.0 * (i % 5) + (i / 5) % 2 * 1.5, -2.0 + 6.0 * (i / 5));
+    box.size = Vec2(1.0, 1.0);
+    box.height = 2.0;
+    s.obstacles.push_back(box);
+  }
+  for (int i = 0; i < 200; ++i) {
+    scene::ActorDesc a;
+    a.id = "a" + std::to_string(i);
+    a.start = Vec2(2.0 * (i % 10), 2.0 * (i / 10) - 10.0);
+    a.goal = a.start + Vec2(60.0 + 5.0, 0.0);
+    s.actors.push_back(a);
+  }
+  return s;
+}
+
+long AllocationsOverSteps(int threads, int warmup_steps, int steps, long* allocations_in_warmup) {
+  const scene::SceneDesc scene = BlockThroughBoxes();
+  const world::World world(scene);
+  SimConfig config;
+  config.threads = threads;
+  Result<Crowd> crowd = Crowd::Create(scene, world, config);
+  EXPECT_TRUE(crowd.ok());
+  const long before_warmup = g_allocations.load();
+  for (int i = 0; i < warmup_steps; ++i) crowd->Step();
+  *allocations_in_warmup = g_allocations.load() - before_warmup;
+  const long before = g_allocations.load();
+  for (int i = 0; i < steps; ++i) crowd->Step();
+  return g_allocations.load() - before;
+}
+
+TEST(CrowdAllocations, NoneOnceTheCrowdIsUnderWay) {
+  for (const int threads : {1, 2}) {
+    long warmup = 0;
+    // Two seconds of setting off (buffers reach their size), then ten seconds of walking among
+    // each other and the boxes.
+    const long allocations = AllocationsOverSteps(threads, 120, 600, &warmup);
+    EXPECT_EQ(allocations, 0) << threads << " thread(s); " << warmup << " while setting off";
+  }
+}
+
+}  // namespace
+}  // namespace tauwalk::sim
