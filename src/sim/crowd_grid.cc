@@ -45,17 +45,21 @@ void CrowdGrid::Build(std::span<const steering::Neighbour> crowd, double cell_m)
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   items_.resize(crowd.size());
+  item_positions_.resize(crowd.size());
   // cell_of_ is walked in index order; the running fill of each cell starts at its start.
   std::vector<std::uint32_t>& fill = cell_fill_;
   fill.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < crowd.size(); ++i) {
-    items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    const std::uint32_t at = fill[cell_of_[i]]++;
+    items_[at] = static_cast<std::uint32_t>(i);
+    item_positions_[at] = crowd[i].position;
   }
 }
 
-void CrowdGrid::Near(const Vec2& center, double range_m, std::vector<std::uint32_t>& out) const {
+void CrowdGrid::Within(const Vec2& center, double range_m, std::vector<std::uint32_t>& out) const {
   out.clear();
   if (columns_ == 0) return;
+  const double range2 = range_m * range_m;
   const auto column = [&](double x) {
     return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_)), 0, columns_ - 1);
   };
@@ -70,8 +74,9 @@ void CrowdGrid::Near(const Vec2& center, double range_m, std::vector<std::uint32
     const std::size_t first = static_cast<std::size_t>(z) * static_cast<std::size_t>(columns_);
     const std::uint32_t begin = cell_start_[first + static_cast<std::size_t>(x0)];
     const std::uint32_t end = cell_start_[first + static_cast<std::size_t>(x1) + 1];
-    // A row's cells are consecutive: one run of items.
-    out.insert(out.end(), items_.begin() + begin, items_.begin() + end);
+    for (std::uint32_t k = begin; k < end; ++k) {
+      if ((item_positions_[k] - center).squaredNorm() <= range2) out.push_back(items_[k]);
+    }
   }
 }
 

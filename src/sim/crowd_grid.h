@@ -28,10 +28,11 @@ class CrowdGrid {
     covers_ = true;
   }
 
-  // Appends to `out` (cleared first) the index of every actor whose cell lies within `range_m`
-  // of `center` — a superset of those within range — row by row, ascending within each cell.
-  // Allocates only to grow `out`.
-  void Near(const Vec2& center, double range_m, std::vector<std::uint32_t>& out) const;
+  // Appends to `out` (cleared first) the index of every actor within `range_m` of `center`
+  // (squared distances compared, as (position - center).squaredNorm() <= range_m²), row of cells
+  // by row, ascending within each cell; read from the grid's own compact copy of the positions
+  // rather than from the actors. Allocates only to grow `out`.
+  void Within(const Vec2& center, double range_m, std::vector<std::uint32_t>& out) const;
 
  private:
   bool covers_ = false;
@@ -43,6 +44,7 @@ class CrowdGrid {
   int rows_ = 0;
   std::vector<std::uint32_t> cell_start_;  // Per cell, into items_; one more at the end.
   std::vector<std::uint32_t> items_;       // Actor indices, cell by cell, ascending in each.
+  std::vector<Vec2> item_positions_;       // Their positions, in the same order.
   std::vector<std::uint32_t> cell_of_;     // Per actor, its cell.
   std::vector<std::uint32_t> cell_fill_;   // Build's running end of each cell.
 };

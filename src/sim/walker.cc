@@ -757,11 +757,8 @@ void Walker::Wait(double t, const RootKey& root) {
 
 void Walker::GatherNeighbours(const RootKey& root) {
   neighbours_.clear();
-  const double range2 = config_.social.neighbour_range_m * config_.social.neighbour_range_m;
-  grid_->Near(root.position, config_.social.neighbour_range_m, near_ids_);
-  std::erase_if(near_ids_, [&](std::uint32_t i) {
-    return i == self_ || (crowd_[i].position - root.position).squaredNorm() > range2;
-  });
+  grid_->Within(root.position, config_.social.neighbour_range_m, near_ids_);
+  std::erase_if(near_ids_, [&](std::uint32_t i) { return i == self_; });
   if (near_ids_.size() > kMostNeighbours) {
     // In a dense crowd only the nearest count, ordered by where they are (not by the actors'
     // order, so that the choice does not depend on it; two at the very same place by index).
