@@ -87,7 +87,7 @@ int Main(int argc, char** argv) {
 
   RunOptions run_options;
   CLI::App* run = app.add_subcommand(
-      "run", "Walk every actor of a scene; write trace.json, metrics.json and scene.json");
+      "run", "Walk every actor of a scene; write its trace, metrics, report, BVH and glTF");
   AddRunOptions(*run, run_options);
 
   std::vector<std::string> validate_files;
