@@ -125,9 +125,9 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   record_.crossings.reserve(16);
   neighbours_.reserve(kMostNeighbours);
   near_ids_.reserve(kNearIdsReserved);
-  percepts_.reserve(64);
-  scratch_ids_.reserve(64);
-  planned_ids_.reserve(64);
+  percepts_.reserve(16);
+  scratch_ids_.reserve(32);
+  planned_ids_.reserve(32);
 }
 
 Vec2 Walker::Target(const Vec2& position) const {
@@ -246,10 +246,31 @@ RootKey Walker::RootAtTime(double t) const {
     return k;
   }
   // Past the segment's end (standing after a stop) the root stays where the segment ended.
-  RootKey k = AdvanceRoot(segment_start_, segment_end_yaw_, segment_duration_,
-                          std::min(t - segment_start_.t, segment_duration_));
+  // AdvanceRoot's arc, with what is the same all through the segment worked out once (SetSegment).
+  const double elapsed = std::min(t - segment_start_.t, segment_duration_);
+  const RootKey& from = segment_start_;
+  const double yaw = from.yaw + segment_turn_rate_ * elapsed;
+  RootKey k = from;
   k.t = t;
+  k.yaw = WrapAngle(yaw);
+  if (std::abs(segment_turn_rate_ * elapsed) < 1e-9) {
+    k.position = from.position + from.speed * elapsed * segment_direction0_;
+  } else {
+    const double s = from.speed / segment_turn_rate_;
+    k.position = from.position + s * Vec2(std::sin(yaw) - segment_sin0_, std::cos(yaw) - segment_cos0_);
+  }
   return k;
+}
+
+void Walker::SetSegment(const RootKey& start, double end_yaw, double duration) {
+  segment_start_ = start;
+  segment_end_yaw_ = end_yaw;
+  segment_duration_ = duration;
+  const double turn = WrapAngle(end_yaw - start.yaw);
+  segment_turn_rate_ = duration > 0.0 ? turn / duration : 0.0;
+  segment_sin0_ = std::sin(start.yaw);
+  segment_cos0_ = std::cos(start.yaw);
+  segment_direction0_ = YawToDirection(start.yaw);
 }
 
 perception::Eye Walker::EyeAt(double t, const Vec2& heading) const {
@@ -408,9 +429,7 @@ void Walker::Start(double t) {
   record_.stance_left = planted_[0];
   record_.stance_right = planted_[1];
   record_.stance_yaw = yaw;
-  segment_start_ = RootKey{t, desc_.start, yaw, 0.0};
-  segment_end_yaw_ = yaw;
-  segment_duration_ = 0.0;
+  SetSegment(RootKey{t, desc_.start, yaw, 0.0}, yaw, 0.0);
   // The right foot steps first: the left is taken as the last to have landed.
   last_landed_ = Foot::kLeft;
   phase_ = Phase::kWalking;
@@ -426,8 +445,7 @@ void Walker::OnFootfall(double t) {
   previous_steps_[0] = pending_step_length_;
   if (phase_ == Phase::kClosingStep) {
     const RootKey end = RootAtTime(t);
-    segment_start_ = RootKey{t, end.position, end.yaw, 0.0};
-    segment_duration_ = 0.0;
+    SetSegment(RootKey{t, end.position, end.yaw, 0.0}, segment_end_yaw_, 0.0);
     record_.root.push_back(segment_start_);
     const bool at_goal = (end.position - desc_.goal).norm() <= desc_.goal_radius;
     if (wait_after_closing_ && !at_goal) {
@@ -628,9 +646,7 @@ void Walker::PlanNextStep(double t) {
     way_out_.reset();
   }
   root.speed = speed;
-  segment_start_ = root;
-  segment_end_yaw_ = yaw;
-  segment_duration_ = duration;
+  SetSegment(root, yaw, duration);
   record_.root.push_back(root);
   const RootKey end = AdvanceRoot(root, yaw, duration, duration);
   segment_end_position_ = end.position;

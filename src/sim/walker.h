@@ -53,6 +53,8 @@ class Walker {
   };
 
   RootKey RootAtTime(double t) const;
+  // Starts the root segment from `start` toward heading `end_yaw`, `duration` long.
+  void SetSegment(const RootKey& start, double end_yaw, double duration);
   perception::Eye EyeAt(double t, const Vec2& heading) const;
   void Perceive(double t, double dt);
   void Start(double t);
@@ -119,6 +121,11 @@ class Walker {
   RootKey segment_start_;
   double segment_end_yaw_ = 0.0;
   double segment_duration_ = 0.0;
+  // The segment's arc, worked out once by SetSegment for RootAtTime (see AdvanceRoot).
+  double segment_turn_rate_ = 0.0;  // [rad/s]
+  double segment_sin0_ = 0.0;
+  double segment_cos0_ = 1.0;
+  Vec2 segment_direction0_{1.0, 0.0};
   Vec2 segment_end_position_ = Vec2::Zero();  // Where the root segment ends, while it lasts.
   double next_footfall_s_ = 0.0;
   double pending_step_length_ = 0.0;
