@@ -57,19 +57,20 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
                           ? config.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto impl = std::make_unique<Impl>(config, threads);
+  // Where the actors go: every start, waypoint and goal.
+  std::vector<Vec2> points;
+  double widest = 0.0;
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    const scene::ActorDesc& a = scene.actors[i];
+    points.push_back(a.start);
+    points.insert(points.end(), a.waypoints.begin(), a.waypoints.end());
+    points.push_back(a.goal);
+    widest = std::max(widest, bodies[i].half_width());
+  }
   // One navigation mesh for the run, kept clear by the widest body plus a margin; built only when
   // there is something planned to route around.
   if (std::any_of(world.obstacles().begin(), world.obstacles().end(),
                   [](const world::Obstacle& o) { return o.planned; })) {
-    std::vector<Vec2> points;
-    double widest = 0.0;
-    for (std::size_t i = 0; i < scene.actors.size(); ++i) {
-      const scene::ActorDesc& a = scene.actors[i];
-      points.push_back(a.start);
-      points.insert(points.end(), a.waypoints.begin(), a.waypoints.end());
-      points.push_back(a.goal);
-      widest = std::max(widest, bodies[i].half_width());
-    }
     navigation::NavMeshConfig mesh_config = config.navigation;
     mesh_config.agent_radius = widest + config.route_clearance_m;
     Result<navigation::NavMesh> built = navigation::NavMesh::Build(world, points, mesh_config);
@@ -82,19 +83,15 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
                                world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
   }
   impl->crowd.resize(impl->walkers.size());
-  // The ground the actors walk: their starts, waypoints and goals and the obstacles between.
-  if (!scene.actors.empty()) {
-    Vec2 lo = scene.actors[0].start;
+  // The ground the actors walk: those points and the obstacles between.
+  if (!points.empty()) {
+    Vec2 lo = points[0];
     Vec2 hi = lo;
     const auto add = [&](const Vec2& p) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     };
-    for (const scene::ActorDesc& a : scene.actors) {
-      add(a.start);
-      add(a.goal);
-      for (const Vec2& w : a.waypoints) add(w);
-    }
+    for (const Vec2& p : points) add(p);
     for (const world::Obstacle& o : world.obstacles()) add(o.center);
     impl->grid.Cover(lo, hi);
   }

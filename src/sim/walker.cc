@@ -125,6 +125,18 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   record_.crossings.reserve(16);
   neighbours_.reserve(kMostNeighbours);
   near_ids_.reserve(kNearIdsReserved);
+  // What the route was planned around is known already (the route keeps clear of it): only the
+  // rest is looked out for. And only what may be decided about: an obstacle in the way with τ
+  // under the decision τ. Its near point is then ahead by less than that τ times the approach
+  // speed (τ is the depth over the speed at which it shrinks, and the pelvis covers at most a
+  // longest step a step; bounded here twice over), and within the feet's or the body's corridor
+  // plus the obstacle's own size. Beyond that disc a percept would be dropped.
+  perceived_ = navmesh != nullptr ? world::ObstacleSet::kUnplanned : world::ObstacleSet::kAll;
+  const double fastest = 2.0 * body.speed * std::max(1.0, config.gait.max_step_ratio);
+  const double corridor =
+      std::max(FeetCorridorHalfWidth(), body.half_width() + config.steering.side_clearance_m);
+  perceived_within_m_ = std::hypot(config.affordance.decision_tau_s * fastest,
+                                   corridor + world.LargestExtent(perceived_));
   percepts_.reserve(16);
   scratch_ids_.reserve(32);
   planned_ids_.reserve(32);
@@ -246,19 +258,8 @@ RootKey Walker::RootAtTime(double t) const {
     return k;
   }
   // Past the segment's end (standing after a stop) the root stays where the segment ended.
-  // AdvanceRoot's arc, with what is the same all through the segment worked out once (SetSegment).
-  const double elapsed = std::min(t - segment_start_.t, segment_duration_);
-  const RootKey& from = segment_start_;
-  const double yaw = from.yaw + segment_turn_rate_ * elapsed;
-  RootKey k = from;
+  RootKey k = segment_arc_.At(std::min(t - segment_start_.t, segment_duration_));
   k.t = t;
-  k.yaw = WrapAngle(yaw);
-  if (std::abs(segment_turn_rate_ * elapsed) < 1e-9) {
-    k.position = from.position + from.speed * elapsed * segment_direction0_;
-  } else {
-    const double s = from.speed / segment_turn_rate_;
-    k.position = from.position + s * Vec2(std::sin(yaw) - segment_sin0_, std::cos(yaw) - segment_cos0_);
-  }
   return k;
 }
 
@@ -266,11 +267,7 @@ void Walker::SetSegment(const RootKey& start, double end_yaw, double duration) {
   segment_start_ = start;
   segment_end_yaw_ = end_yaw;
   segment_duration_ = duration;
-  const double turn = WrapAngle(end_yaw - start.yaw);
-  segment_turn_rate_ = duration > 0.0 ? turn / duration : 0.0;
-  segment_sin0_ = std::sin(start.yaw);
-  segment_cos0_ = std::cos(start.yaw);
-  segment_direction0_ = YawToDirection(start.yaw);
+  segment_arc_ = RootArc::Begin(start, end_yaw, duration);
 }
 
 perception::Eye Walker::EyeAt(double t, const Vec2& heading) const {
@@ -367,22 +364,8 @@ void Walker::Perceive(double t, double dt) {
   const perception::Eye now = EyeAt(t, heading);
   const perception::Eye before = EyeAt(t - dt, heading);
   // Perceived through the corridor the feet walk: that gives the depth a crossing step must clear.
-  // What the route was planned around is known already (the route keeps clear of it): only the
-  // rest is looked out for.
-  const world::ObstacleSet set =
-      navmesh_ != nullptr ? world::ObstacleSet::kUnplanned : world::ObstacleSet::kAll;
-  // Only what may be decided about now need be perceived: an obstacle in the way with τ under the
-  // decision τ. Its near point is then ahead by less than that τ times the approach speed (τ is
-  // the depth over the speed at which it shrinks, and the pelvis covers at most a longest step a
-  // step; bounded here twice over), and within the feet's or the body's corridor plus the
-  // obstacle's own size. Beyond that disc the percept would be dropped.
-  const double fastest = 2.0 * body_.speed * std::max(1.0, config_.gait.max_step_ratio);
-  const double corridor = std::max(FeetCorridorHalfWidth(),
-                                   body_.half_width() + config_.steering.side_clearance_m);
-  const double within = std::hypot(config_.affordance.decision_tau_s * fastest,
-                                   corridor + world_.LargestExtent(set));
   perception::PerceiveAll(world_, before, now, dt, FeetCorridorHalfWidth(), config_.perception,
-                          percepts_, scratch_ids_, set, within);
+                          percepts_, scratch_ids_, perceived_, perceived_within_m_);
   const double body = (body_.half_width() + config_.steering.side_clearance_m) / body_.eye_height;
   for (const perception::Percept& p : percepts_) {
     const std::size_t i = p.obstacle.index();
@@ -648,8 +631,7 @@ void Walker::PlanNextStep(double t) {
   root.speed = speed;
   SetSegment(root, yaw, duration);
   record_.root.push_back(root);
-  const RootKey end = AdvanceRoot(root, yaw, duration, duration);
-  segment_end_position_ = end.position;
+  segment_end_position_ = segment_arc_.At(duration).position;
 
   Footstep step;
   step.foot = swing_foot;
@@ -662,7 +644,7 @@ void Walker::PlanNextStep(double t) {
   if (explicit_landing) {
     step.to = root.position + land_along * heading + lateral;
   } else {
-    step.to = end.position + reach * end_heading + lateral;
+    step.to = segment_end_position_ + reach * end_heading + lateral;
   }
   step.to_yaw = yaw;
   step.land_s = t + duration;

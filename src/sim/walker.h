@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/crowd_grid.h"
+#include "sim/root_motion.h"
 #include "tauwalk/body/body.h"
 #include "tauwalk/gait/footstep_planner.h"
 #include "tauwalk/navigation/navmesh.h"
@@ -121,11 +122,7 @@ class Walker {
   RootKey segment_start_;
   double segment_end_yaw_ = 0.0;
   double segment_duration_ = 0.0;
-  // The segment's arc, worked out once by SetSegment for RootAtTime (see AdvanceRoot).
-  double segment_turn_rate_ = 0.0;  // [rad/s]
-  double segment_sin0_ = 0.0;
-  double segment_cos0_ = 1.0;
-  Vec2 segment_direction0_{1.0, 0.0};
+  RootArc segment_arc_;  // The segment's arc, for RootAtTime: set with it by SetSegment.
   Vec2 segment_end_position_ = Vec2::Zero();  // Where the root segment ends, while it lasts.
   double next_footfall_s_ = 0.0;
   double pending_step_length_ = 0.0;
@@ -168,6 +165,8 @@ class Walker {
   std::optional<Lock> lock_;
   std::vector<int> swings_over_;  // Per obstacle: swings that passed over it so far.
 
+  world::ObstacleSet perceived_ = world::ObstacleSet::kAll;  // What is looked out for.
+  double perceived_within_m_ = 0.0;  // How far: where a decision is possible. [m]
   // Caller-owned buffers reused every update.
   std::vector<perception::Percept> percepts_;
   std::span<const steering::Neighbour> crowd_;  // Valid during Tick.
