@@ -1,7 +1,6 @@
 // `tauwalk bench`: named crowd scenes stepped by tauwalk and by DetourCrowd, side by side.
 #include <fmt/core.h>
 
-#include <charconv>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,50 +17,15 @@ namespace {
 
 constexpr double kFrameNs = 1e9 / 60.0;
 
-// "grid-<actors>-<boxes>[-<low>][-s<seed>]".
-std::optional<scene::CrowdGridSpec> ParseGridName(const std::string& name) {
-  if (name.rfind("grid-", 0) != 0) return std::nullopt;
-  std::vector<std::string> parts;
-  std::size_t begin = 5;
-  for (;;) {
-    const std::size_t end = name.find('-', begin);
-    parts.push_back(name.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-    if (end == std::string::npos) break;
-    begin = end + 1;
-  }
-  const auto number = [](const std::string& text, long long& out) {
-    const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && p == text.data() + text.size() && out >= 0;
-  };
-  scene::CrowdGridSpec spec;
-  long long v = 0;
-  std::size_t k = 0;
-  if (parts.size() < 2) return std::nullopt;
-  if (!number(parts[k++], v) || v > 1000000) return std::nullopt;
-  spec.actors = static_cast<int>(v);
-  if (!number(parts[k++], v) || v > 1000000) return std::nullopt;
-  spec.boxes = static_cast<int>(v);
-  if (k < parts.size() && !parts[k].starts_with("s")) {
-    if (!number(parts[k++], v) || v > 1000000) return std::nullopt;
-    spec.low_obstacles = static_cast<int>(v);
-  }
-  if (k < parts.size()) {
-    if (!parts[k].starts_with("s") || !number(parts[k].substr(1), v)) return std::nullopt;
-    spec.seed = static_cast<std::uint64_t>(v);
-    ++k;
-  }
-  if (k != parts.size()) return std::nullopt;
-  return spec;
-}
-
 std::string Ns(double ns) { return fmt::format("{:.0f}", ns); }
 
-}  // namespace
-
+// The grids of docs/benchmarks.md.
 std::vector<std::string> DefaultBenchScenes() {
   return {"grid-1000-0", "grid-1000-100", "grid-10000-0", "grid-10000-100", "grid-10000-1000",
           "grid-10000-1000-500"};
 }
+
+}  // namespace
 
 int BenchCommand(const BenchOptions& options) {
   const std::vector<std::string> names =
@@ -69,7 +33,7 @@ int BenchCommand(const BenchOptions& options) {
   // Every scene is read (and checked) before anything is run.
   std::vector<scene::SceneDesc> scenes;
   for (const std::string& name : names) {
-    if (const std::optional<scene::CrowdGridSpec> grid = ParseGridName(name)) {
+    if (const std::optional<scene::CrowdGridSpec> grid = scene::ParseCrowdGridName(name)) {
       scenes.push_back(scene::CrowdGridScene(*grid));
       continue;
     }

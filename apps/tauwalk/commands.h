@@ -72,7 +72,7 @@ int ViewCommand(const ViewOptions& options);
 
 struct BenchOptions {
   // Built-in crowd grids ("grid-<actors>-<boxes>[-<low>][-s<seed>]") or scene files; empty: the
-  // default list (DefaultBenchScenes).
+  // grids of docs/benchmarks.md.
   std::vector<std::string> scenes;
   int runs = 3;            // Fresh crowds per scene and system; the median is reported.
   double seconds = 5.0;    // Simulated time measured, after 2 s of setting off.
@@ -86,7 +86,6 @@ struct BenchOptions {
 // frame, setup time, heap per actor, and the quality of what they did (arrived, body overlaps,
 // bumps into boxes), then the ratio of their times.
 int BenchCommand(const BenchOptions& options);
-std::vector<std::string> DefaultBenchScenes();
 
 // The names SceneCommand accepts.
 std::vector<std::string> BuiltinSceneNames();

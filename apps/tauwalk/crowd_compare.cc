@@ -122,20 +122,35 @@ CrowdQuality Judge(const QualityMeter& meter, const std::vector<Vec2>& positions
   return q;
 }
 
-// The steps of one run: `step` advances the crowd, `positions` reads it; the first run also
-// judges it (sampling outside the timed steps).
+// One run of a crowd just set up (heap in use `heap_before` when it was begun, plus
+// `extra_bytes` held for it elsewhere): `step` advances it, `positions` reads it. Always timed;
+// the first run is also judged (sampling outside the timed steps); the heap is taken on the last,
+// where no meter counts in it.
 template <typename StepFn, typename PositionsFn>
-double TimeRun(const BenchSpec& spec, std::size_t actors, StepFn&& step, PositionsFn&& positions,
-               QualityMeter* meter) {
+void MeasureRun(int run, const BenchSpec& spec, const world::World& world,
+                const scene::SceneDesc& scene, const std::vector<double>& radii,
+                std::size_t heap_before, std::size_t extra_bytes, StepFn&& step,
+                PositionsFn&& positions, CrowdMeasure& m) {
+  const double actors = static_cast<double>(std::max<std::size_t>(scene.actors.size(), 1));
+  std::optional<QualityMeter> meter;
+  if (run == 0) meter.emplace(world, radii);
   for (int i = 0; i < spec.warmup_steps; ++i) step();
   double ns = 0.0;
   for (int i = 0; i < spec.measured_steps; ++i) {
     const Clock::time_point begin = Clock::now();
     step();
     ns += std::chrono::duration<double, std::nano>(Clock::now() - begin).count();
-    if (meter != nullptr && i % kSampleEverySteps == 0) meter->Sample(positions());
+    if (meter && i % kSampleEverySteps == 0) meter->Sample(positions());
   }
-  return ns / (static_cast<double>(spec.measured_steps) * static_cast<double>(std::max<std::size_t>(actors, 1)));
+  m.ns_per_actor_step.push_back(ns / (static_cast<double>(spec.measured_steps) * actors));
+  if (meter) m.quality = Judge(*meter, positions(), scene);
+  if (run == spec.runs - 1) {
+    m.bytes_per_actor = static_cast<double>(HeapInUse() - heap_before + extra_bytes) / actors;
+  }
+}
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
 }  // namespace
@@ -168,21 +183,12 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
     const Clock::time_point begin = Clock::now();
     Result<sim::Crowd> crowd = sim::Crowd::Create(scene, world, config);
     if (!crowd.ok()) return m;  // The scene was validated: not reached.
-    if (run == 0) m.setup_s = std::chrono::duration<double>(Clock::now() - begin).count();
+    if (run == 0) m.setup_s = Seconds(begin);
     const auto read = [&]() -> const std::vector<Vec2>& {
       for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = crowd->state(i).position;
       return positions;
     };
-    std::optional<QualityMeter> meter;
-    if (run == 0) meter.emplace(world, radii);
-    m.ns_per_actor_step.push_back(TimeRun(spec, crowd->size(), [&] { crowd->Step(); }, read,
-                                          meter ? &*meter : nullptr));
-    if (run == 0) m.quality = Judge(*meter, read(), scene);
-    // The heap the crowd holds, on the last run (the first one's meter would count too).
-    if (run == spec.runs - 1) {
-      m.bytes_per_actor = static_cast<double>(HeapInUse() - heap_before) /
-                          static_cast<double>(std::max<std::size_t>(crowd->size(), 1));
-    }
+    MeasureRun(run, spec, world, scene, radii, heap_before, 0, [&] { crowd->Step(); }, read, m);
   }
   return m;
 }
@@ -203,13 +209,14 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
   Result<navigation::NavMesh> mesh = navigation::NavMesh::Build(world, points, mesh_config);
   if (!mesh.ok()) return mesh.errors();
   // Counted with the crowd's own, as tauwalk's crowd builds its mesh inside.
-  const double mesh_s = std::chrono::duration<double>(Clock::now() - mesh_begin).count();
+  const double mesh_s = Seconds(mesh_begin);
   const std::size_t mesh_bytes = HeapInUse() - heap_before_mesh;
 
   CrowdMeasure m;
   m.system = "DetourCrowd";
   const int n = static_cast<int>(scene.actors.size());
   std::vector<Vec2> positions(static_cast<std::size_t>(n));
+  const std::vector<double> radii(static_cast<std::size_t>(n), kDetourRadius);
   for (int run = 0; run < spec.runs; ++run) {
     const std::size_t heap_before = HeapInUse();
     const Clock::time_point begin = Clock::now();
@@ -251,11 +258,12 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
       if (idx < 0 || dtStatusFailed(query->findNearestPoly(goal, crowd->getQueryHalfExtents(),
                                                             filter, &ref, on_mesh)) ||
           ref == 0 || !crowd->requestMoveTarget(idx, ref, on_mesh)) {
-        return Error{ErrorCode::kInvalidValue, "", "/actors/" + a.id,
+        return Error{ErrorCode::kInvalidValue, "",
+                     "/actors/" + std::to_string(&a - scene.actors.data()),
                      "DetourCrowd could not place the agent or its target on the mesh"};
       }
     }
-    if (run == 0) m.setup_s = mesh_s + std::chrono::duration<double>(Clock::now() - begin).count();
+    if (run == 0) m.setup_s = mesh_s + Seconds(begin);
     const auto read = [&]() -> const std::vector<Vec2>& {
       for (int i = 0; i < n; ++i) {
         const float* p = crowd->getAgent(i)->npos;
@@ -263,17 +271,9 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
       }
       return positions;
     };
-    std::optional<QualityMeter> meter;
-    if (run == 0) meter.emplace(world, std::vector<double>(static_cast<std::size_t>(n), kDetourRadius));
     const float dt = static_cast<float>(spec.dt_s);
-    m.ns_per_actor_step.push_back(TimeRun(spec, static_cast<std::size_t>(n),
-                                          [&] { crowd->update(dt, nullptr); }, read,
-                                          meter ? &*meter : nullptr));
-    if (run == 0) m.quality = Judge(*meter, read(), scene);
-    if (run == spec.runs - 1) {
-      m.bytes_per_actor = static_cast<double>(HeapInUse() - heap_before + mesh_bytes) /
-                          static_cast<double>(std::max(n, 1));
-    }
+    MeasureRun(run, spec, world, scene, radii, heap_before, mesh_bytes,
+               [&] { crowd->update(dt, nullptr); }, read, m);
   }
   return m;
 }

@@ -1,6 +1,7 @@
 #include "tauwalk/scene/builtin_scenes.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -135,6 +136,45 @@ constexpr double kBoxHalfDiagonal = 0.7071067811865476;  // Of a 1 m x 1 m box. 
 constexpr double kStartSpacing = 1.0;    // Between starts, and from a box's corner. [m]
 
 }  // namespace
+
+std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name) {
+  constexpr std::string_view kPrefix = "grid-";
+  constexpr long long kMostCount = 1000000;
+  if (!name.starts_with(kPrefix)) return std::nullopt;
+  std::vector<std::string_view> parts;
+  for (std::string_view rest = name.substr(kPrefix.size());;) {
+    const std::size_t dash = rest.find('-');
+    parts.push_back(rest.substr(0, dash));
+    if (dash == std::string_view::npos) break;
+    rest = rest.substr(dash + 1);
+  }
+  const auto number = [](std::string_view text, long long& out) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size() && out >= 0;
+  };
+  const auto count = [&](std::string_view text, int& out) {
+    long long v = 0;
+    if (!number(text, v) || v > kMostCount) return false;
+    out = static_cast<int>(v);
+    return true;
+  };
+  CrowdGridSpec spec;
+  std::size_t k = 0;
+  if (parts.size() < 2 || !count(parts[k++], spec.actors) || !count(parts[k++], spec.boxes)) {
+    return std::nullopt;
+  }
+  if (k < parts.size() && !parts[k].starts_with('s') && !count(parts[k++], spec.low_obstacles)) {
+    return std::nullopt;
+  }
+  if (k < parts.size()) {
+    long long seed = 0;
+    if (!parts[k].starts_with('s') || !number(parts[k].substr(1), seed)) return std::nullopt;
+    spec.seed = static_cast<std::uint64_t>(seed);
+    ++k;
+  }
+  if (k != parts.size()) return std::nullopt;
+  return spec;
+}
 
 SceneDesc CrowdGridScene(const CrowdGridSpec& spec) {
   SceneDesc scene;

@@ -114,5 +114,27 @@ TEST(CrowdGridScene, TheSameSpecGivesTheSameSceneAndTheSeedAnother) {
   EXPECT_EQ(c.name, "grid-100-50-s2");
 }
 
+TEST(ParseCrowdGridName, ReadsTheNamesCrowdGridSceneGives) {
+  CrowdGridSpec spec;
+  spec.actors = 300;
+  spec.boxes = 20;
+  spec.low_obstacles = 7;
+  spec.seed = 4;
+  const std::optional<CrowdGridSpec> read = ParseCrowdGridName(CrowdGridScene(spec).name);
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(read->actors, 300);
+  EXPECT_EQ(read->boxes, 20);
+  EXPECT_EQ(read->low_obstacles, 7);
+  EXPECT_EQ(read->seed, 4u);
+  const std::optional<CrowdGridSpec> short_name = ParseCrowdGridName("grid-1000-100");
+  ASSERT_TRUE(short_name.has_value());
+  EXPECT_EQ(short_name->low_obstacles, 0);
+  EXPECT_EQ(short_name->seed, 1u);
+  for (const char* bad : {"grid-1000", "grid-ten-5", "grid-10-5-", "grid-10-5-s", "grid-10-5-2-3",
+                          "grid--1-5", "grid-2000000-0", "street", "grid-10-5-sx"}) {
+    EXPECT_FALSE(ParseCrowdGridName(bad).has_value()) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace tauwalk::scene

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "tauwalk/scene/scene_desc.h"
 
@@ -29,5 +31,10 @@ struct CrowdGridSpec {
 // boxes; goals stay inside the square, clear of the boxes. Never fails: an actor or obstacle with
 // no free place after many tries is left out.
 SceneDesc CrowdGridScene(const CrowdGridSpec& spec);
+
+// The spec a name "grid-<actors>-<boxes>[-<low>][-s<seed>]" asks for (the other fields at their
+// defaults; counts up to 1,000,000), as CrowdGridScene names its scenes; nothing for any other
+// name.
+std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name);
 
 }  // namespace tauwalk::scene
