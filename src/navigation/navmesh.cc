@@ -246,28 +246,29 @@ Status FirstTileErrors(const std::vector<TileOutcome>& outcomes) {
 // ---- State ------------------------------------------------------------------------------------
 
 QueryLease::~QueryLease() {
-  if (query_) pool_->Release(std::move(query_));
+  if (searcher_.query) pool_->Release(std::move(searcher_));
 }
 
 Result<QueryLease> QueryPool::Acquire() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (!free_.empty()) {
-      RecastPtr<dtNavMeshQuery> query = std::move(free_.back());
+      Searcher searcher = std::move(free_.back());
       free_.pop_back();
-      return QueryLease(*this, std::move(query));
+      return QueryLease(*this, std::move(searcher));
     }
   }
-  RecastPtr<dtNavMeshQuery> query(dtAllocNavMeshQuery());
-  if (!query || dtStatusFailed(query->init(mesh_, kMaxSearchNodes))) {
+  Searcher searcher;
+  searcher.query.reset(dtAllocNavMeshQuery());
+  if (!searcher.query || dtStatusFailed(searcher.query->init(mesh_, kMaxSearchNodes))) {
     return Error{ErrorCode::kUnsupported, "", "", "dtNavMeshQuery::init failed (out of memory?)"};
   }
-  return QueryLease(*this, std::move(query));
+  return QueryLease(*this, std::move(searcher));
 }
 
-void QueryPool::Release(RecastPtr<dtNavMeshQuery> query) {
+void QueryPool::Release(Searcher searcher) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  free_.push_back(std::move(query));
+  free_.push_back(std::move(searcher));
 }
 
 const PlannedObstacle* NavMeshState::ObstacleAt(const Vec2& p) const {
@@ -348,10 +349,16 @@ Result<NavMesh> NavMesh::Build(const world::World& world, std::span<const Vec2> 
 }
 
 Result<Route> NavMesh::FindRoute(const Vec2& from, const Vec2& to) const {
+  Route route;
+  if (Status s = FindRoute(from, to, route); !s.ok()) return s.errors();
+  return route;
+}
+
+Status NavMesh::FindRoute(const Vec2& from, const Vec2& to, Route& route) const {
   TAUWALK_ASSERT(state_);
   Result<QueryLease> lease = state_->queries.Acquire();
   if (!lease.ok()) return lease.errors();
-  return SearchRoute(*state_, lease->get(), from, to);
+  return SearchRoute(*state_, lease->searcher(), from, to, route);
 }
 
 bool NavMesh::IsOnMesh(const Vec2& p) const {

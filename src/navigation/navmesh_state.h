@@ -22,19 +22,27 @@ inline constexpr int kMaxSearchNodes = 65534;
 
 class QueryPool;
 
+// A query and the buffers a route search fills, kept together in the pool: once they have grown,
+// a search allocates nothing.
+struct Searcher {
+  RecastPtr<dtNavMeshQuery> query;
+  std::vector<dtPolyRef> polys;  // The polygon corridor.
+  std::vector<float> points;     // Its string-pulled points, x y z each.
+};
+
 // A query borrowed from the pool; returned when it goes out of scope.
 class QueryLease {
  public:
-  QueryLease(QueryPool& pool, RecastPtr<dtNavMeshQuery> query)
-      : pool_(&pool), query_(std::move(query)) {}
+  QueryLease(QueryPool& pool, Searcher searcher) : pool_(&pool), searcher_(std::move(searcher)) {}
   QueryLease(QueryLease&&) = default;
   QueryLease& operator=(QueryLease&&) = delete;
   ~QueryLease();
-  const dtNavMeshQuery& get() const { return *query_; }
+  const dtNavMeshQuery& get() const { return *searcher_.query; }
+  Searcher& searcher() { return searcher_; }
 
  private:
   QueryPool* pool_;
-  RecastPtr<dtNavMeshQuery> query_;
+  Searcher searcher_;
 };
 
 class QueryPool {
@@ -43,12 +51,12 @@ class QueryPool {
   void Bind(const dtNavMesh* mesh) { mesh_ = mesh; }
   // A free query, or a new one; an error only when Detour cannot allocate one.
   Result<QueryLease> Acquire();
-  void Release(RecastPtr<dtNavMeshQuery> query);
+  void Release(Searcher searcher);
 
  private:
   const dtNavMesh* mesh_ = nullptr;
   std::mutex mutex_;
-  std::vector<RecastPtr<dtNavMeshQuery>> free_;
+  std::vector<Searcher> free_;
 };
 
 // A planned obstacle, kept for naming the one a goal lies in.
@@ -85,8 +93,8 @@ double DistanceToBounds(const Bounds& b, const Vec2& p);
 MeshPoint NearestOnMesh(const NavMeshState& mesh, const dtNavMeshQuery& query, const Vec2& p,
                         double radius);
 
-// The route search of NavMesh::FindRoute, on a borrowed query.
-Result<Route> SearchRoute(const NavMeshState& mesh, const dtNavMeshQuery& query, const Vec2& from,
-                          const Vec2& to);
+// The route search of NavMesh::FindRoute, with a borrowed query and its buffers, into `route`.
+Status SearchRoute(const NavMeshState& mesh, Searcher& searcher, const Vec2& from, const Vec2& to,
+                   Route& route);
 
 }  // namespace tauwalk::navigation

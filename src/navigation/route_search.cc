@@ -91,31 +91,32 @@ GoalTarget ResolveGoal(const NavMeshState& m, const dtNavMeshQuery& q, const Vec
   return goal;
 }
 
-// The polygon corridor from the start toward the target, and where along it the route ends.
+// The polygon corridor from the start toward the target (in the searcher's `polys`), and where
+// along it the route ends.
 struct Corridor {
-  std::vector<dtPolyRef> polys;
   Vec2 end = Vec2::Zero();  // [m] [world]
   bool reached = false;     // the corridor ends in the target's polygon
   bool exhausted = false;   // the search ran out of nodes or corridor length
 };
 
 // `aim`: the goal, inside the bounds.
-Result<Corridor> SearchCorridor(const NavMeshState& m, const dtNavMeshQuery& q,
-                                const MeshPoint& start, const MeshPoint& target, const Vec2& aim) {
+Result<Corridor> SearchCorridor(const NavMeshState& m, Searcher& s, const MeshPoint& start,
+                                const MeshPoint& target, const Vec2& aim) {
+  const dtNavMeshQuery& q = *s.query;
   Corridor c;
-  c.polys.resize(kMaxPathPolys);
+  s.polys.resize(kMaxPathPolys);
   const std::array<float, 3> from3 = ToDetour(start.point);
   const std::array<float, 3> target3 = ToDetour(target.point);
   int count = 0;
   const dtStatus status = q.findPath(start.poly, target.poly, from3.data(), target3.data(),
-                                     &m.filter, c.polys.data(), &count, kMaxPathPolys);
+                                     &m.filter, s.polys.data(), &count, kMaxPathPolys);
   if (dtStatusFailed(status) || count <= 0) {
     return Error{ErrorCode::kUnsupported, "", "",
                  "Detour's findPath failed from " + FormatPoint(start.point) + " to " +
                      FormatPoint(target.point)};
   }
-  c.polys.resize(std::size_t(count));
-  c.reached = c.polys.back() == target.poly;
+  s.polys.resize(std::size_t(count));
+  c.reached = s.polys.back() == target.poly;
   c.exhausted =
       dtStatusDetail(status, DT_OUT_OF_NODES) || dtStatusDetail(status, DT_BUFFER_TOO_SMALL);
   if (c.reached) {
@@ -126,35 +127,33 @@ Result<Corridor> SearchCorridor(const NavMeshState& m, const dtNavMeshQuery& q,
   // to the goal itself.
   const std::array<float, 3> aim3 = ToDetour(aim);
   float closest[3] = {0.0f, 0.0f, 0.0f};
-  if (dtStatusFailed(q.closestPointOnPoly(c.polys.back(), aim3.data(), closest, nullptr))) {
+  if (dtStatusFailed(q.closestPointOnPoly(s.polys.back(), aim3.data(), closest, nullptr))) {
     return Error{ErrorCode::kUnsupported, "", "", "Detour's closestPointOnPoly failed"};
   }
   c.end = FromDetour(closest);
   return c;
 }
 
-// The corridor pulled taut: its start, the corners it turns at and its end.
-Result<std::vector<Vec2>> StringPull(const dtNavMeshQuery& q, const Vec2& start,
-                                     const Corridor& c) {
-  const int max_points = int(c.polys.size()) + 2;
-  std::vector<float> points(std::size_t(max_points) * 3);
+// The corridor pulled taut into `corners`: its start, the corners it turns at and its end.
+Status StringPull(Searcher& s, const Vec2& start, const Corridor& c, std::vector<Vec2>& corners) {
+  const int max_points = int(s.polys.size()) + 2;
+  s.points.resize(std::size_t(max_points) * 3);
   int count = 0;
   const std::array<float, 3> from3 = ToDetour(start);
   const std::array<float, 3> end3 = ToDetour(c.end);
   const dtStatus status =
-      q.findStraightPath(from3.data(), end3.data(), c.polys.data(), int(c.polys.size()),
-                         points.data(), nullptr, nullptr, &count, max_points);
+      s.query->findStraightPath(from3.data(), end3.data(), s.polys.data(), int(s.polys.size()),
+                                s.points.data(), nullptr, nullptr, &count, max_points);
   if (dtStatusFailed(status) || count <= 0) {
     return Error{ErrorCode::kUnsupported, "", "", "Detour's findStraightPath failed"};
   }
-  std::vector<Vec2> corners;
-  corners.reserve(std::size_t(count));
-  for (int k = 0; k < count; ++k) corners.push_back(FromDetour(&points[std::size_t(k) * 3]));
+  corners.clear();
+  for (int k = 0; k < count; ++k) corners.push_back(FromDetour(&s.points[std::size_t(k) * 3]));
   // Detour's first and last points are ours rounded to float: give back the exact ones.
   if (SamePoint(corners.front(), start)) corners.front() = start;
   if (SamePoint(corners.back(), c.end)) corners.back() = c.end;
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  return corners;
+  return {};
 }
 
 double PathLength(const std::vector<Vec2>& corners) {
@@ -181,10 +180,11 @@ void DescribeEnd(const GoalTarget& goal, const Corridor& c, Route& route) {
 
 }  // namespace
 
-Result<Route> SearchRoute(const NavMeshState& m, const dtNavMeshQuery& q, const Vec2& from,
-                          const Vec2& to) {
+Status SearchRoute(const NavMeshState& m, Searcher& s, const Vec2& from, const Vec2& to,
+                   Route& route) {
   if (!IsFinite(from)) return NotFinite("from", from);
   if (!IsFinite(to)) return NotFinite("to", to);
+  const dtNavMeshQuery& q = *s.query;
   Result<MeshPoint> start = SnapStart(m, q, from);
   if (!start.ok()) return start.errors();
 
@@ -193,17 +193,15 @@ Result<Route> SearchRoute(const NavMeshState& m, const dtNavMeshQuery& q, const 
   if (!goal.target.found()) {
     return Error{ErrorCode::kUnsupported, "", "to", "no walkable point found toward the goal"};
   }
-  Result<Corridor> corridor = SearchCorridor(m, q, start.value(), goal.target, goal.aim);
+  Result<Corridor> corridor = SearchCorridor(m, s, start.value(), goal.target, goal.aim);
   if (!corridor.ok()) return corridor.errors();
-  Result<std::vector<Vec2>> corners = StringPull(q, start->point, corridor.value());
-  if (!corners.ok()) return corners.errors();
-
-  Route route;
-  route.corners = std::move(corners).value();
+  if (Status pulled = StringPull(s, start->point, corridor.value(), route.corners); !pulled.ok()) {
+    return pulled;
+  }
   route.length_m = PathLength(route.corners);
   route.goal_gap_m = (route.corners.back() - to).norm();
   DescribeEnd(goal, corridor.value(), route);
-  return route;
+  return {};
 }
 
 }  // namespace tauwalk::navigation

@@ -63,6 +63,13 @@ Status ValidateConfig(const SimConfig& c) {
     errors.push_back(Error{ErrorCode::kInvalidValue, "", "threads",
                            "expected a value in [0, 256], got " + std::to_string(c.threads)});
   }
+  if (c.history_steps != 0 &&
+      (c.history_steps < kShortestHistorySteps || c.history_steps > 100000)) {
+    errors.push_back(Error{ErrorCode::kInvalidValue, "", "history_steps",
+                           "expected 0 (the whole walk) or a value in [" +
+                               std::to_string(kShortestHistorySteps) + ", 100000], got " +
+                               std::to_string(c.history_steps)});
+  }
   for (const RangeCheck& r : checks) {
     const bool above_lo = r.lo_open ? r.value > r.lo : r.value >= r.lo;
     if (!std::isfinite(r.value) || !above_lo || r.value > r.hi) {

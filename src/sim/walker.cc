@@ -117,12 +117,19 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   // record (one footstep and one root key a step) does not grow while the actors walk; and for
   // the buffers each step fills.
   double route_length = 0.0;
-  for (std::size_t i = 1; i < route_.size(); ++i) route_length += (route_[i] - route_[i - 1]).norm();
-  const auto steps = static_cast<std::size_t>(kRecordSpare * route_length / body.step_length) + 64;
+  for (std::size_t i = 1; i < route_.size(); ++i)
+    route_length += (route_[i] - route_[i - 1]).norm();
+  // A bounded history holds up to twice what it keeps before it lets the older half go, plus the
+  // few root keys a stop and a wait add between two steps.
+  const std::size_t kept =
+      config.history_steps > 0 ? 2 * static_cast<std::size_t>(config.history_steps) + 8 : 0;
+  const auto steps =
+      kept > 0 ? kept
+               : static_cast<std::size_t>(kRecordSpare * route_length / body.step_length) + 64;
   record_.footsteps.reserve(steps);
   record_.root.reserve(steps);
-  record_.decisions.reserve(16);
-  record_.crossings.reserve(16);
+  record_.decisions.reserve(std::max<std::size_t>(16, kept));
+  record_.crossings.reserve(std::max<std::size_t>(16, kept));
   neighbours_.reserve(kMostNeighbours);
   near_ids_.reserve(kNearIdsReserved);
   // What the route was planned around is known already (the route keeps clear of it): only the
@@ -201,11 +208,19 @@ void Walker::PlanRoute() {
   }
   record_.route = corners;
   destination_ = corners.back();
-  Follow(std::move(corners), scene_waypoint);
+  Follow(corners, scene_waypoint);
+  // Room for the routes planned anew on the way, which seldom have more corners than the first.
+  const std::size_t room = 2 * route_.size() + 16;
+  route_.reserve(room);  // Swapped with replan_.corners at each.
+  waypoints_.reserve(room);
+  is_scene_waypoint_.reserve(room);
+  replan_.corners.reserve(room);
+  replan_.scene_waypoint.reserve(room);
+  replan_.found.corners.reserve(room);
 }
 
-void Walker::Follow(std::vector<Vec2> corners, const std::vector<bool>& scene_waypoint) {
-  route_ = std::move(corners);
+void Walker::Follow(std::vector<Vec2>& corners, const std::vector<bool>& scene_waypoint) {
+  route_.swap(corners);
   const std::size_t end = route_.size() > 1 ? route_.size() - 1 : 1;
   waypoints_.assign(route_.begin() + 1, route_.begin() + static_cast<std::ptrdiff_t>(end));
   is_scene_waypoint_.assign(scene_waypoint.begin() + 1,
@@ -228,11 +243,16 @@ void Walker::ReplanFrom(const Vec2& from) {
   std::size_t stop = next_waypoint_;
   while (stop < waypoints_.size() && !is_scene_waypoint_[stop]) ++stop;
   const Vec2 target = stop < waypoints_.size() ? waypoints_[stop] : destination_;
-  const Result<navigation::Route> route = navmesh_->FindRoute(from, target);
-  if (!route.ok() || !route.value().reaches_goal) return;  // The old route stands.
-  std::vector<Vec2> corners = {from};
-  std::vector<bool> scene_waypoint = {false};
-  const std::vector<Vec2>& found = route.value().corners;
+  // Into buffers kept for it, which the route followed then swaps with: replanning as it walks
+  // allocates nothing once they have grown.
+  if (!navmesh_->FindRoute(from, target, replan_.found).ok() || !replan_.found.reaches_goal) {
+    return;  // The old route stands.
+  }
+  std::vector<Vec2>& corners = replan_.corners;
+  std::vector<bool>& scene_waypoint = replan_.scene_waypoint;
+  corners.assign(1, from);
+  scene_waypoint.assign(1, false);
+  const std::vector<Vec2>& found = replan_.found.corners;
   for (std::size_t i = 1; i + 1 < found.size(); ++i) {
     corners.push_back(found[i]);
     scene_waypoint.push_back(false);
@@ -244,7 +264,7 @@ void Walker::ReplanFrom(const Vec2& from) {
   }
   corners.push_back(destination_);
   scene_waypoint.push_back(true);
-  Follow(std::move(corners), scene_waypoint);
+  Follow(corners, scene_waypoint);
 }
 
 double Walker::FeetCorridorHalfWidth() const {
@@ -465,6 +485,7 @@ void Walker::End(double t, EndReason reason) {
 }
 
 void Walker::PlanNextStep(double t) {
+  ForgetOldest();
   RootKey root = RootAtTime(t);
   if (t >= max_time_s_) {
     root.speed = 0.0;
@@ -1047,22 +1068,23 @@ void Walker::RecordPassedHurdles(const RootKey& root, const Vec2& heading) {
     // The swings that went over it, in landing order: the first leads, the second trails.
     Crossing c;
     c.obstacle = id;
+    const int first = record_.first_footstep;
     for (int i = 0; i < static_cast<int>(record_.footsteps.size()); ++i) {
       const Footstep& s = record_.footsteps[static_cast<std::size_t>(i)];
       if (!gait::CrossingFraction(o, s.from, s.to)) continue;
       if (c.lead_step < 0) {
-        c.lead_step = i;
+        c.lead_step = first + i;
       } else if (c.trail_step < 0) {
-        c.trail_step = i;
+        c.trail_step = first + i;
       }
     }
     if (c.lead_step >= 0) {
-      const Footstep& lead = record_.footsteps[static_cast<std::size_t>(c.lead_step)];
+      const Footstep& lead = record_.footsteps[static_cast<std::size_t>(c.lead_step - first)];
       c.lead = lead.foot;
       c.lead_fraction = *gait::CrossingFraction(o, lead.from, lead.to);
       c.lead_clearance_m = gait::SwingClearance(o, lead, body_).value_or(0.0);
       if (c.trail_step >= 0) {
-        const Footstep& trail = record_.footsteps[static_cast<std::size_t>(c.trail_step)];
+        const Footstep& trail = record_.footsteps[static_cast<std::size_t>(c.trail_step - first)];
         c.trail_fraction = *gait::CrossingFraction(o, trail.from, trail.to);
         c.trail_clearance_m = gait::SwingClearance(o, trail, body_).value_or(0.0);
       }
@@ -1072,6 +1094,23 @@ void Walker::RecordPassedHurdles(const RootKey& root, const Vec2& heading) {
     std::erase_if(memories_, [&](const HurdleMemory& m) { return m.obstacle == id; });
     return true;
   });
+}
+
+void Walker::ForgetOldest() {
+  const auto keep = static_cast<std::size_t>(config_.history_steps);
+  if (keep == 0) return;
+  // Once twice as many are held as are kept, the older half goes: a move within the capacity
+  // reserved, a step's worth at a time on average, and no allocation.
+  const auto forget = [keep](auto& list) {
+    if (list.size() < 2 * keep) return;
+    list.erase(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(list.size() - keep));
+  };
+  const std::size_t before = record_.footsteps.size();
+  forget(record_.footsteps);
+  record_.first_footstep += static_cast<int>(before - record_.footsteps.size());
+  forget(record_.root);
+  forget(record_.decisions);
+  forget(record_.crossings);
 }
 
 ActorRecord Walker::TakeRecord(double end_time) {

@@ -75,6 +75,8 @@ class Walker {
   void SwitchToWalkAround(ObstacleId id, double t, const char* why);
   void ShapeSwing(Footstep& step);
   void RecordPassedHurdles(const RootKey& root, const Vec2& heading);
+  // With a bounded history (SimConfig::history_steps), lets the oldest of the record go.
+  void ForgetOldest();
   void End(double t, EndReason reason);
   double FeetCorridorHalfWidth() const;
   // Where to head for from `position`: a point a little ahead along the route.
@@ -88,8 +90,9 @@ class Walker {
   // Plans the leg to the next scene waypoint (or the destination) again from `from`, once others
   // have pushed the walker off its route; the route planned at the start stays in the record.
   void ReplanFrom(const Vec2& from);
-  // Follows `corners` (start first, destination last) from its first corner on.
-  void Follow(std::vector<Vec2> corners, const std::vector<bool>& scene_waypoint);
+  // Follows `corners` (start first, destination last) from its first corner on; `corners` is
+  // left holding the route followed before (its room, for the next).
+  void Follow(std::vector<Vec2>& corners, const std::vector<bool>& scene_waypoint);
   bool TargetIsGoal() const { return next_waypoint_ >= waypoints_.size(); }
 
   const world::World& world_;
@@ -107,6 +110,13 @@ class Walker {
   bool unreachable_ = false;
   std::size_t next_waypoint_ = 0;
   std::uint32_t route_version_ = 0;  // Counts the routes followed (Follow).
+  // What ReplanFrom works in, kept so that planning anew allocates nothing.
+  struct ReplanRoom {
+    navigation::Route found;
+    std::vector<Vec2> corners;
+    std::vector<bool> scene_waypoint;
+  };
+  ReplanRoom replan_;
   struct WayOnCache {
     bool valid = false;
     Vec2 from = Vec2::Zero();
@@ -170,7 +180,7 @@ class Walker {
   // Caller-owned buffers reused every update.
   std::vector<perception::Percept> percepts_;
   std::span<const steering::Neighbour> crowd_;  // Valid during Tick.
-  const CrowdGrid* grid_ = nullptr;              // Valid during Tick.
+  const CrowdGrid* grid_ = nullptr;             // Valid during Tick.
   std::vector<std::uint32_t> near_ids_;
   std::size_t self_ = 0;
   std::vector<steering::Neighbour> neighbours_;

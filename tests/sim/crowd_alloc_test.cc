@@ -69,11 +69,13 @@ scene::SceneDesc BlockThroughBoxes() {
   return s;
 }
 
-long AllocationsOverSteps(int threads, int warmup_steps, int steps, long* allocations_in_warmup) {
+long AllocationsOverSteps(int threads, int warmup_steps, int steps, long* allocations_in_warmup,
+                          int history_steps = 0) {
   const scene::SceneDesc scene = BlockThroughBoxes();
   const world::World world(scene);
   SimConfig config;
   config.threads = threads;
+  config.history_steps = history_steps;
   Result<Crowd> crowd = Crowd::Create(scene, world, config);
   EXPECT_TRUE(crowd.ok());
   const long before_warmup = g_allocations.load();
@@ -92,6 +94,14 @@ TEST(CrowdAllocations, NoneOnceTheCrowdIsUnderWay) {
     const long allocations = AllocationsOverSteps(threads, 120, 600, &warmup);
     EXPECT_EQ(allocations, 0) << threads << " thread(s); " << warmup << " while setting off";
   }
+}
+
+// Keeping only the last steps, the record lets the older ones go within what it reserved: no
+// allocation either, over the whole walk (45 s), through many times the history kept.
+TEST(CrowdAllocations, NoneWithABoundedHistoryOverTheWholeWalk) {
+  long warmup = 0;
+  const long allocations = AllocationsOverSteps(1, 120, 2700, &warmup, 16);
+  EXPECT_EQ(allocations, 0) << warmup << " while setting off";
 }
 
 }  // namespace

@@ -91,5 +91,70 @@ TEST(CrowdTest, RefusesAThreadCountOutOfRange) {
   EXPECT_EQ(crowd.errors()[0].path, "threads");
 }
 
+// A crowd that keeps only the last steps of its actors walks exactly as one that keeps them all:
+// every actor is where it would be at every step, and what it keeps is the tail of the whole
+// record, crossings and all, numbered as in the whole walk.
+TEST(CrowdTest, ABoundedHistoryWalksTheSameAndKeepsTheLastSteps) {
+  const scene::SceneDesc scene = CanonicalCrowd();
+  const world::World world(scene);
+  SimConfig whole_config;
+  whole_config.max_time_s = 20.0;
+  SimConfig bounded_config = whole_config;
+  bounded_config.history_steps = kShortestHistorySteps;
+  Result<Crowd> whole = Crowd::Create(scene, world, whole_config);
+  Result<Crowd> bounded = Crowd::Create(scene, world, bounded_config);
+  ASSERT_TRUE(whole.ok());
+  ASSERT_TRUE(bounded.ok());
+  while (!whole->all_done()) {
+    whole->Step();
+    bounded->Step();
+    for (std::size_t i = 0; i < whole->size(); ++i) {
+      ASSERT_EQ(bounded->state(i).position, whole->state(i).position)
+          << "actor " << i << " at " << whole->time_s() << " s";
+    }
+  }
+  EXPECT_TRUE(bounded->all_done());
+  const RunRecord all = whole->TakeRecord();
+  const RunRecord kept = bounded->TakeRecord();
+  int crossings_kept = 0;
+  int actors_with_history_let_go = 0;
+  for (std::size_t i = 0; i < all.actors.size(); ++i) {
+    const ActorRecord& a = all.actors[i];
+    const ActorRecord& b = kept.actors[i];
+    SCOPED_TRACE(a.name);
+    EXPECT_EQ(a.first_footstep, 0);
+    ASSERT_LE(b.footsteps.size(), 2u * kShortestHistorySteps);
+    ASSERT_EQ(static_cast<std::size_t>(b.first_footstep) + b.footsteps.size(), a.footsteps.size());
+    if (b.first_footstep > 0) ++actors_with_history_let_go;
+    for (std::size_t k = 0; k < b.footsteps.size(); ++k) {
+      EXPECT_EQ(b.footsteps[k].to, a.footsteps[static_cast<std::size_t>(b.first_footstep) + k].to);
+    }
+    EXPECT_LE(b.root.size(), a.root.size());
+    EXPECT_EQ(b.root.back().position, a.root.back().position);
+    EXPECT_EQ(b.reached_goal, a.reached_goal);
+    ASSERT_LE(b.crossings.size(), a.crossings.size());
+    const std::size_t skipped = a.crossings.size() - b.crossings.size();
+    for (std::size_t k = 0; k < b.crossings.size(); ++k) {
+      EXPECT_EQ(b.crossings[k].lead_step, a.crossings[skipped + k].lead_step);
+      EXPECT_EQ(b.crossings[k].trail_step, a.crossings[skipped + k].trail_step);
+      EXPECT_EQ(b.crossings[k].lead_clearance_m, a.crossings[skipped + k].lead_clearance_m);
+      ++crossings_kept;
+    }
+  }
+  // The run is long enough for the history to be let go, and has crossings to check.
+  EXPECT_GT(actors_with_history_let_go, 100);
+  EXPECT_GT(crossings_kept, 0);
+}
+
+TEST(CrowdTest, RefusesAHistoryTooShortToReadCrossingsFrom) {
+  const scene::SceneDesc scene = scene::StreetScene();
+  const world::World world(scene);
+  SimConfig config;
+  config.history_steps = kShortestHistorySteps - 1;
+  const Result<Crowd> crowd = Crowd::Create(scene, world, config);
+  ASSERT_FALSE(crowd.ok());
+  EXPECT_EQ(crowd.errors()[0].path, "history_steps");
+}
+
 }  // namespace
 }  // namespace tauwalk::sim

@@ -93,6 +93,10 @@ class NavMesh {
   // farther than snap_distance from the mesh or inside a planned obstacle (outside the bounds, in
   // a gap narrower than the agent).
   Result<Route> FindRoute(const Vec2& from, const Vec2& to) const;
+  // The same into `route`, whose corners' room is reused: a caller that searches again and again
+  // (an actor planning its way anew as it walks) allocates nothing once that room has grown (nor
+  // does the search, whose buffers stay with the mesh). On an error `route` is unspecified.
+  Status FindRoute(const Vec2& from, const Vec2& to, Route& route) const;
 
   // Whether an agent centred at `p` stands on the walkable mesh (false for non-finite points).
   bool IsOnMesh(const Vec2& p) const;

@@ -68,8 +68,10 @@ struct Decision {
 struct Crossing {
   ObstacleId obstacle;
   Foot lead = Foot::kLeft;
-  int lead_step = -1;          // Index into footsteps.
-  int trail_step = -1;         // Index into footsteps.
+  // The swings' indices in the whole walk: footsteps[lead_step - first_footstep] (the same index
+  // unless the record keeps a bounded history, SimConfig::history_steps).
+  int lead_step = -1;
+  int trail_step = -1;
   double lead_fraction = 0.0;  // Where along the lead swing (by distance) the foot is over it.
   double trail_fraction = 0.0;
   double lead_clearance_m = 0.0;  // Lowest point of the foot above the obstacle top while over it.
@@ -90,7 +92,11 @@ struct ActorRecord {
   Vec2 stance_right = Vec2::Zero();
   double stance_yaw = 0.0;          // [rad]
   std::vector<Footstep> footsteps;  // In landing order, alternating feet.
-  std::vector<RootKey> root;        // First key at start_time_s, last at the final stop.
+  // How many footsteps of the walk came before footsteps[0]: 0 but for a bounded history
+  // (SimConfig::history_steps), which lets the earliest go, as it does the earliest root keys,
+  // decisions and crossings.
+  int first_footstep = 0;
+  std::vector<RootKey> root;  // First key at start_time_s, last at the final stop.
   std::vector<Decision> decisions;
   std::vector<Crossing> crossings;
   bool reached_goal = false;

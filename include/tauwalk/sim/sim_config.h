@@ -27,7 +27,17 @@ struct SimConfig {
   // Threads stepping the actors; 0: one per hardware thread. The result is the same, byte for
   // byte, for any count: each step reads only what every actor was at its start. [0, 256]
   int threads = 1;
+  // How much of its walk each actor's record keeps. 0: all of it, which the trace, the animation,
+  // the metrics and the report are made from. Otherwise only the last history_steps footsteps and
+  // root keys (and as many decisions and crossings), for an owner that reads the crowd as it goes
+  // (a game, sim::Crowd::state) and has no use for the past: the record then takes the same memory
+  // however long the crowd walks. The walk itself is the same either way. [0 or 8 to 100000]
+  int history_steps = 0;
 };
+
+// The fewest footsteps a bounded history keeps (SimConfig::history_steps): a crossing is read back
+// from the swings over the obstacle once both feet are past it, a few steps after the first.
+inline constexpr int kShortestHistorySteps = 8;
 
 // Checks the ranges above; errors name the field.
 Status ValidateConfig(const SimConfig& config);
