@@ -4,6 +4,12 @@
 #include <system_error>
 
 namespace tauwalk::sim {
+namespace {
+
+constexpr std::size_t kChunksPerThread = 16;
+constexpr std::size_t kLargestChunk = 256;
+
+}  // namespace
 
 StepPool::StepPool(int threads)
     : threads_(std::max(threads, 1)), start_(threads_), done_(threads_) {
@@ -12,7 +18,7 @@ StepPool::StepPool(int threads)
   workers_.reserve(static_cast<std::size_t>(threads_ - 1));
   for (int k = 1; k < threads_; ++k) {
     try {
-      workers_.emplace_back([this, k] { Work(k); });
+      workers_.emplace_back([this] { Work(); });
     } catch (const std::system_error&) {
       break;
     }
@@ -38,32 +44,38 @@ StepPool::~StepPool() {
   for (std::thread& w : workers_) w.join();
 }
 
-void StepPool::Part(int k) const {
-  const std::size_t begin = n_ * static_cast<std::size_t>(k) / static_cast<std::size_t>(threads_);
-  const std::size_t end =
-      n_ * static_cast<std::size_t>(k + 1) / static_cast<std::size_t>(threads_);
-  if (begin < end) call_(job_, begin, end);
+void StepPool::TakeChunks() {
+  for (;;) {
+    const std::size_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    if (begin >= n_) return;
+    call_(job_, begin, std::min(begin + chunk_, n_));
+  }
 }
 
-void StepPool::Work(int k) {
+void StepPool::Work() {
   for (;;) {
     start_.arrive_and_wait();
     if (stop_) return;
-    Part(k);
+    TakeChunks();
     done_.arrive_and_wait();
   }
 }
 
 void StepPool::Dispatch(std::size_t n, void* job, Call call) {
-  n_ = n;
   job_ = job;
   call_ = call;
   if (threads_ == 1) {
-    Part(0);
+    if (n > 0) call_(job_, 0, n);
     return;
   }
+  n_ = n;
+  // Chunks small enough to even out the work (several per thread), large enough that taking one
+  // costs little beside it.
+  chunk_ = std::clamp<std::size_t>(n / (static_cast<std::size_t>(threads_) * kChunksPerThread), 1,
+                                   kLargestChunk);
+  next_.store(0, std::memory_order_relaxed);
   start_.arrive_and_wait();
-  Part(0);
+  TakeChunks();
   done_.arrive_and_wait();
 }
 

@@ -2,6 +2,7 @@
 // crowd's life, woken once per phase. Running a job allocates nothing. Private to the sim module.
 #pragma once
 
+#include <atomic>
 #include <barrier>
 #include <cstddef>
 #include <thread>
@@ -19,8 +20,10 @@ class StepPool {
 
   int threads() const { return threads_; }
 
-  // Calls job(begin, end) for `threads` contiguous parts of [0, n), in parallel, and returns when
-  // every part is done. `job` must be safe to run on the parts at once.
+  // Calls job(begin, end) over [0, n) in contiguous chunks, in parallel, and returns when every
+  // chunk is done. The threads take the chunks in turn as they finish the last, so that one left
+  // with the dearer actors does not hold the others up. `job` must be safe to run on the chunks at
+  // once, in any order and on any thread.
   template <typename Job>
   void Run(std::size_t n, Job& job) {
     Dispatch(n, &job, [](void* j, std::size_t b, std::size_t e) { (*static_cast<Job*>(j))(b, e); });
@@ -29,8 +32,8 @@ class StepPool {
  private:
   using Call = void (*)(void*, std::size_t, std::size_t);
   void Dispatch(std::size_t n, void* job, Call call);
-  void Part(int k) const;
-  void Work(int k);
+  void TakeChunks();
+  void Work();
 
   int threads_ = 1;
   std::vector<std::thread> workers_;
@@ -38,6 +41,8 @@ class StepPool {
   std::barrier<> done_;
   bool stop_ = false;
   std::size_t n_ = 0;
+  std::size_t chunk_ = 1;
+  std::atomic<std::size_t> next_{0};  // The first index no thread has taken yet.
   void* job_ = nullptr;
   Call call_ = nullptr;
 };
