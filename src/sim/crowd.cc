@@ -130,6 +130,8 @@ ActorState Crowd::state(std::size_t actor) const {
   return {view.position, view.velocity, impl_->walkers[actor].done()};
 }
 
+const ActorRecord& Crowd::record(std::size_t actor) const { return impl_->walkers[actor].record(); }
+
 RunRecord Crowd::TakeRecord() {
   RunRecord run;
   run.dt_s = impl_->config.dt_s;

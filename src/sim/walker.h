@@ -38,6 +38,8 @@ class Walker {
   steering::Neighbour View(double t) const;
 
   bool done() const { return phase_ == Phase::kDone; }
+  // The record so far.
+  const ActorRecord& record() const { return record_; }
   // The record; call once, after done() or when the run ends.
   ActorRecord TakeRecord(double end_time);
 

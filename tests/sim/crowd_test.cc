@@ -60,6 +60,12 @@ TEST(CrowdTest, SteppedByHandItGivesWhatSimulateGives) {
       EXPECT_GT(crowd->state(0).position.x(), start.x() + 8.0);
       EXPECT_GT(crowd->state(0).velocity.x(), 0.5);
       EXPECT_FALSE(crowd->state(0).done);
+      // Its record so far: the footstep under way lands after now, from where the last landed.
+      const ActorRecord& so_far = crowd->record(0);
+      ASSERT_GE(so_far.footsteps.size(), 2u);
+      EXPECT_GT(so_far.footsteps.back().land_s, crowd->time_s());
+      EXPECT_LE(so_far.footsteps.back().lift_s, crowd->time_s());
+      EXPECT_EQ(so_far.footsteps.back().from, so_far.footsteps[so_far.footsteps.size() - 3].to);
     }
   }
   EXPECT_TRUE(crowd->state(0).done);
@@ -111,6 +117,7 @@ TEST(CrowdTest, ABoundedHistoryWalksTheSameAndKeepsTheLastSteps) {
     for (std::size_t i = 0; i < whole->size(); ++i) {
       ASSERT_EQ(bounded->state(i).position, whole->state(i).position)
           << "actor " << i << " at " << whole->time_s() << " s";
+      ASSERT_LE(bounded->record(i).footsteps.size(), 2u * kShortestHistorySteps + 8);
     }
   }
   EXPECT_TRUE(bounded->all_done());

@@ -29,7 +29,8 @@ class Crowd {
  public:
   // Builds the navigation mesh (when there are planned obstacles) and every actor's route.
   // `scene` (validated, as for Simulate) and `world` (built from it) are only referenced, and
-  // must outlive the crowd; `config` is copied. Fails on a configuration or body it cannot simulate.
+  // must outlive the crowd; `config` is copied. Fails on a configuration or body it cannot
+  // simulate.
   static Result<Crowd> Create(const scene::SceneDesc& scene, const world::World& world,
                               const SimConfig& config);
 
@@ -46,6 +47,10 @@ class Crowd {
   std::size_t done_count() const;
   bool all_done() const { return done_count() == size(); }
   ActorState state(std::size_t actor) const;
+  // What the actor has done so far: its footsteps up to the one under way (planned when it
+  // lifted), root keys, decisions and crossings -- all of them, or the last with a bounded history
+  // (SimConfig::history_steps). Valid until the next Step.
+  const ActorRecord& record(std::size_t actor) const;
 
   // The record of every actor up to now (an actor still walking ends where the last step began);
   // call once, last.
