@@ -84,6 +84,10 @@ double PathLength(const scene::ActorDesc& desc) {
 
 }  // namespace
 
+// Room for decisions and crossings; a bounded history keeps the last kDecisionsKept of each once
+// the room is full.
+constexpr std::size_t kDecisionsReserved = 16;
+constexpr std::size_t kDecisionsKept = 8;
 // The record is reserved for this many times the steps of the route. [>= 1]
 constexpr double kRecordSpare = 1.5;
 // The others on the grid cells round a walker, before those out of range are dropped: a crowd of
@@ -105,7 +109,7 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   record_.goal = desc.goal;
   record_.start_time_s = desc.start_time;
   verdicts_.assign(world.obstacles().size(), Verdict::kNone);
-  swings_over_.assign(world.obstacles().size(), 0);
+  swung_over_.assign(world.obstacles().size(), false);
   look_interval_s_ = kWaitLookS * (1.0 + kWaitLookSpread * (2.0 * IdFraction(desc.id) - 1.0));
   along_route_ = config.steering;
   along_route_.side_clearance_m = config.route_clearance_m;
@@ -128,8 +132,8 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
                : static_cast<std::size_t>(kRecordSpare * route_length / body.step_length) + 64;
   record_.footsteps.reserve(steps);
   record_.root.reserve(steps);
-  record_.decisions.reserve(std::max<std::size_t>(16, kept));
-  record_.crossings.reserve(std::max<std::size_t>(16, kept));
+  record_.decisions.reserve(kDecisionsReserved);
+  record_.crossings.reserve(kDecisionsReserved);
   neighbours_.reserve(kMostNeighbours);
   near_ids_.reserve(kNearIdsReserved);
   // What the route was planned around is known already (the route keeps clear of it): only the
@@ -1034,11 +1038,10 @@ void Walker::ShapeSwing(Footstep& step) {
     const world::Obstacle& o = world_.obstacle(id);
     const std::optional<world::Interval> over = gait::FootOverInterval(o, step, body_);
     if (!over) continue;
-    int& swings = swings_over_[id.index()];
-    const double clearance = (swings == 0 ? config_.gait.lead_clearance_over_leg
-                                          : config_.gait.trail_clearance_over_leg) *
+    const double clearance = (swung_over_[id.index()] ? config_.gait.trail_clearance_over_leg
+                                                      : config_.gait.lead_clearance_over_leg) *
                              body_.leg_length;
-    ++swings;
+    swung_over_[id.index()] = true;
     const double apex = o.height + clearance;
     if (!step.crossing) {
       step.crossing = true;
@@ -1109,8 +1112,13 @@ void Walker::ForgetOldest() {
   forget(record_.footsteps);
   record_.first_footstep += static_cast<int>(before - record_.footsteps.size());
   forget(record_.root);
-  forget(record_.decisions);
-  forget(record_.crossings);
+  // Decisions and crossings come an obstacle at a time, far fewer than steps: the last few do.
+  const auto forget_few = [](auto& list) {
+    if (list.size() < kDecisionsReserved) return;
+    list.erase(list.begin(), list.end() - static_cast<std::ptrdiff_t>(kDecisionsKept));
+  };
+  forget_few(record_.decisions);
+  forget_few(record_.crossings);
 }
 
 ActorRecord Walker::TakeRecord(double end_time) {

@@ -175,7 +175,7 @@ class Walker {
   std::vector<ObstacleId> avoid_;    // To walk around.
   int detour_side_ = 0;              // +1 left, -1 right, 0 no detour under way.
   std::optional<Lock> lock_;
-  std::vector<int> swings_over_;  // Per obstacle: swings that passed over it so far.
+  std::vector<bool> swung_over_;  // Per obstacle: a swing has passed over it (the lead's).
 
   world::ObstacleSet perceived_ = world::ObstacleSet::kAll;  // What is looked out for.
   double perceived_within_m_ = 0.0;  // How far: where a decision is possible. [m]

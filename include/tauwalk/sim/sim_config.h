@@ -29,9 +29,9 @@ struct SimConfig {
   int threads = 1;
   // How much of its walk each actor's record keeps. 0: all of it, which the trace, the animation,
   // the metrics and the report are made from. Otherwise only the last history_steps footsteps and
-  // root keys (and as many decisions and crossings), for an owner that reads the crowd as it goes
-  // (a game, sim::Crowd::state) and has no use for the past: the record then takes the same memory
-  // however long the crowd walks. The walk itself is the same either way. [0 or 8 to 100000]
+  // root keys (and the last few decisions and crossings), for an owner that reads the crowd as it
+  // goes (a game, sim::Crowd::state) and has no use for the past: the record then takes the same
+  // memory however long the crowd walks. The walk itself is the same either way. [0 or 8 to 100000]
   int history_steps = 0;
 };
 
