@@ -3,16 +3,19 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <string_view>
 
 namespace tauwalk::affordance {
 namespace {
 
 // Locale-independent fixed-point formatting for the reason text.
-std::string Fixed2(double v) {
+template <std::size_t N>
+void AppendFixed2(FixedText<N>& text, double v) {
   std::array<char, 32> buffer{};
   const auto result =
       std::to_chars(buffer.data(), buffer.data() + buffer.size(), v, std::chars_format::fixed, 2);
-  return std::string(buffer.data(), result.ptr);
+  text.Append(
+      std::string_view(buffer.data(), static_cast<std::size_t>(result.ptr - buffer.data())));
 }
 
 }  // namespace
@@ -34,9 +37,13 @@ Verdict Decide(const perception::Percept& percept, const body::Body& body,
   const bool low = v.height_over_leg < config.max_height_over_leg;
   const bool shallow = v.depth_in_steps <= v.max_depth_in_steps;
   v.affordance = low && shallow ? Affordance::kStepOver : Affordance::kWalkAround;
-  v.reason = Fixed2(v.height_over_leg) + " L " + (low ? "<" : ">=") + " " +
-             Fixed2(config.max_height_over_leg) + " L, " + Fixed2(v.depth_in_steps) +
-             " steps deep " + (shallow ? "<=" : ">") + " " + Fixed2(v.max_depth_in_steps);
+  AppendFixed2(v.reason, v.height_over_leg);
+  v.reason.Append(low ? " L < " : " L >= ");
+  AppendFixed2(v.reason, config.max_height_over_leg);
+  v.reason.Append(" L, ");
+  AppendFixed2(v.reason, v.depth_in_steps);
+  v.reason.Append(shallow ? " steps deep <= " : " steps deep > ");
+  AppendFixed2(v.reason, v.max_depth_in_steps);
   return v;
 }
 

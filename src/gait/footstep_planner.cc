@@ -23,7 +23,7 @@ struct FractionPair {
 
 // The fraction targets to try, nearest the configured ones first: the exact targets, then a grid
 // within the tolerance, then a wide grid (a tight cluster of obstacles may allow nothing closer).
-std::vector<FractionPair> FractionCandidates(const GaitConfig& config) {
+std::vector<FractionPair> MakeFractionCandidates(const GaitConfig& config) {
   std::vector<FractionPair> tolerance;
   std::vector<FractionPair> wide;
   const double tol = config.fraction_tolerance;
@@ -58,6 +58,25 @@ std::vector<FractionPair> FractionCandidates(const GaitConfig& config) {
   all.insert(all.end(), tolerance.begin(), tolerance.end());
   all.insert(all.end(), wide.begin(), wide.end());
   return all;
+}
+
+// MakeFractionCandidates, which depends on three numbers of the config alone: worked out once per
+// thread and kept while they stay the same, so that planning a crossing (every step near an
+// obstacle to step over) neither sorts nor allocates.
+const std::vector<FractionPair>& FractionCandidates(const GaitConfig& config) {
+  struct Kept {
+    double lead = std::numeric_limits<double>::quiet_NaN();
+    double trail = std::numeric_limits<double>::quiet_NaN();
+    double tolerance = std::numeric_limits<double>::quiet_NaN();
+    std::vector<FractionPair> candidates;
+  };
+  thread_local Kept kept;
+  if (kept.lead != config.lead_fraction || kept.trail != config.trail_fraction ||
+      kept.tolerance != config.fraction_tolerance) {
+    kept = {config.lead_fraction, config.trail_fraction, config.fraction_tolerance,
+            MakeFractionCandidates(config)};
+  }
+  return kept.candidates;
 }
 
 // One candidate crossing, evaluated: footfall positions from the free step lengths and fractions.

@@ -52,7 +52,7 @@ Json DecisionJson(const world::World& world, const sim::Decision& decision) {
   json["height_over_leg"] = Number(decision.height_over_leg);
   json["depth_over_step"] = Number(decision.depth_over_step);
   json["action"] = sim::ActionName(decision.action);
-  json["reason"] = decision.reason;
+  json["reason"] = decision.reason.str();
   return json;
 }
 

@@ -84,6 +84,8 @@ double PathLength(const scene::ActorDesc& desc) {
 
 }  // namespace
 
+// Room for the obstacles being stepped over or walked around at once.
+constexpr std::size_t kHurdlesReserved = 8;
 // Room for decisions and crossings; a bounded history keeps the last kDecisionsKept of each once
 // the room is full.
 constexpr std::size_t kDecisionsReserved = 16;
@@ -151,6 +153,12 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   percepts_.reserve(16);
   scratch_ids_.reserve(32);
   planned_ids_.reserve(32);
+  // What is to be stepped over or walked around comes a few obstacles at a time.
+  hurdles_.reserve(kHurdlesReserved);
+  avoid_.reserve(kHurdlesReserved);
+  memories_.reserve(kHurdlesReserved);
+  keep_out_.reserve(kHurdlesReserved);
+  keep_out_lateral_.reserve(kHurdlesReserved);
 }
 
 Vec2 Walker::Target(const Vec2& position) const {

@@ -44,7 +44,7 @@ TEST(AffordanceTest, UsesThePerceivedHeightOverLeg) {
   const body::Body b = BodyOf(1.75);
   const Verdict v = Decide(PerceiveBox(b, 0.2, 0.06), b, {}, {});
   EXPECT_NEAR(v.height_over_leg, 0.2 / b.leg_length, 0.002);
-  EXPECT_NE(v.reason.find("L <"), std::string::npos);
+  EXPECT_NE(v.reason.view().find("L <"), std::string_view::npos);
 }
 
 TEST(AffordanceTest, ALowObstacleTooDeepForOneStepIsWalkedAround) {

@@ -69,39 +69,69 @@ scene::SceneDesc BlockThroughBoxes() {
   return s;
 }
 
-long AllocationsOverSteps(int threads, int warmup_steps, int steps, long* allocations_in_warmup,
-                          int history_steps = 0) {
-  const scene::SceneDesc scene = BlockThroughBoxes();
+// 200 walkers crossing a 50 m square among 40 boxes and 60 low things to step over.
+scene::SceneDesc SquareWithLowObstacles() {
+  scene::CrowdGridSpec spec;
+  spec.actors = 200;
+  spec.boxes = 40;
+  spec.low_obstacles = 60;
+  spec.size_m = 50.0;
+  spec.trip_m = 25.0;
+  return scene::CrowdGridScene(spec);
+}
+
+struct Counted {
+  long allocations = 0;            // Over the steps counted.
+  long allocations_in_warmup = 0;  // Over the setting off before them.
+  std::size_t crossings = 0;       // Obstacles stepped over in all (kept in the record).
+};
+
+Counted AllocationsOverSteps(const scene::SceneDesc& scene, int threads, int warmup_steps,
+                             int steps, int history_steps = 0) {
   const world::World world(scene);
   SimConfig config;
   config.threads = threads;
   config.history_steps = history_steps;
   Result<Crowd> crowd = Crowd::Create(scene, world, config);
   EXPECT_TRUE(crowd.ok());
+  Counted counted;
   const long before_warmup = g_allocations.load();
   for (int i = 0; i < warmup_steps; ++i) crowd->Step();
-  *allocations_in_warmup = g_allocations.load() - before_warmup;
+  counted.allocations_in_warmup = g_allocations.load() - before_warmup;
   const long before = g_allocations.load();
   for (int i = 0; i < steps; ++i) crowd->Step();
-  return g_allocations.load() - before;
+  counted.allocations = g_allocations.load() - before;
+  for (const ActorRecord& a : crowd->TakeRecord().actors) counted.crossings += a.crossings.size();
+  return counted;
 }
 
 TEST(CrowdAllocations, NoneOnceTheCrowdIsUnderWay) {
   for (const int threads : {1, 2}) {
-    long warmup = 0;
     // Two seconds of setting off (buffers reach their size), then ten seconds of walking among
     // each other and the boxes.
-    const long allocations = AllocationsOverSteps(threads, 120, 600, &warmup);
-    EXPECT_EQ(allocations, 0) << threads << " thread(s); " << warmup << " while setting off";
+    const Counted c = AllocationsOverSteps(BlockThroughBoxes(), threads, 120, 600);
+    EXPECT_EQ(c.allocations, 0) << threads << " thread(s); " << c.allocations_in_warmup
+                                << " while setting off";
   }
 }
 
 // Keeping only the last steps, the record lets the older ones go within what it reserved: no
-// allocation either, over the whole walk (45 s), through many times the history kept.
+// allocation either, over the whole walk (45 s), through many times the history kept, and the
+// routes planned anew on the way.
 TEST(CrowdAllocations, NoneWithABoundedHistoryOverTheWholeWalk) {
-  long warmup = 0;
-  const long allocations = AllocationsOverSteps(1, 120, 2700, &warmup, 16);
-  EXPECT_EQ(allocations, 0) << warmup << " while setting off";
+  const Counted c = AllocationsOverSteps(BlockThroughBoxes(), 1, 120, 2700, 16);
+  EXPECT_EQ(c.allocations, 0) << c.allocations_in_warmup << " while setting off";
+}
+
+// Nor while stepping over things: perceiving them, deciding (the reason in words included) and
+// planning the crossing steps.
+TEST(CrowdAllocations, NoneWhileSteppingOverLowObstacles) {
+  for (const int threads : {1, 2}) {
+    const Counted c = AllocationsOverSteps(SquareWithLowObstacles(), threads, 120, 1800, 16);
+    EXPECT_EQ(c.allocations, 0) << threads << " thread(s); " << c.allocations_in_warmup
+                                << " while setting off";
+    EXPECT_GT(c.crossings, 0u);  // There was stepping over to count.
+  }
 }
 
 }  // namespace

@@ -4,9 +4,8 @@
 // geometry.
 #pragma once
 
-#include <string>
-
 #include "tauwalk/body/body.h"
+#include "tauwalk/core/fixed_text.h"
 #include "tauwalk/gait/gait_config.h"
 #include "tauwalk/perception/perception.h"
 
@@ -24,12 +23,17 @@ struct AffordanceConfig {
 
 enum class Affordance { kStepOver, kWalkAround };
 
+// Room for the words of a decision's reason. [chars]
+inline constexpr std::size_t kReasonCapacity = 72;
+
 struct Verdict {
   Affordance affordance = Affordance::kWalkAround;
   double height_over_leg = 0.0;     // (H/e) * (e/L)
   double depth_in_steps = 0.0;      // Perceived depth, in normal steps.
   double max_depth_in_steps = 0.0;  // The body's limit (MaxDepthInSteps).
-  std::string reason;               // "0.13 L < 0.40 L, 0.10 steps deep <= 0.72"
+  // Why, in words: "0.13 L < 0.40 L, 0.10 steps deep <= 0.72" (held in place: deciding allocates
+  // nothing).
+  FixedText<kReasonCapacity> reason;
 };
 
 // The deepest obstacle one crossing step clears, in normal step lengths. The lead foot passes the

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "tauwalk/affordance/affordance.h"
 #include "tauwalk/body/body.h"
+#include "tauwalk/core/fixed_text.h"
 #include "tauwalk/core/id.h"
 #include "tauwalk/core/vec.h"
 
@@ -61,7 +63,9 @@ struct Decision {
   double height_over_leg = 0.0;  // H/L = (H/e)(e/L).
   double depth_over_step = 0.0;  // Depth along the walking direction in normal step lengths.
   Action action = Action::kWalkAround;
-  std::string reason;  // Why, in words: "0.13 L < 0.40 L and 0.10 steps deep".
+  // Why, in words: "0.13 L < 0.40 L, 0.10 steps deep <= 0.72" (held in place: a decision made
+  // on the way allocates nothing).
+  FixedText<affordance::kReasonCapacity> reason;
 };
 
 // An obstacle stepped over: which swings crossed it and how.
