@@ -2,44 +2,12 @@
 // program is counted (a program of its own, as it replaces the global allocation functions).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <string>
 
+#include "support/counting_allocator.h"
 #include "tauwalk/scene/builtin_scenes.h"
 #include "tauwalk/sim/crowd.h"
 #include "tauwalk/world/world.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// The replacements below are a matched set over malloc/free; GCC, seeing free called where it
-// inlined a library operator delete, would take them for a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace tauwalk::sim {
 namespace {
@@ -95,12 +63,12 @@ Counted AllocationsOverSteps(const scene::SceneDesc& scene, int threads, int war
   Result<Crowd> crowd = Crowd::Create(scene, world, config);
   EXPECT_TRUE(crowd.ok());
   Counted counted;
-  const long before_warmup = g_allocations.load();
+  const long before_warmup = test_support::AllocationsSoFar();
   for (int i = 0; i < warmup_steps; ++i) crowd->Step();
-  counted.allocations_in_warmup = g_allocations.load() - before_warmup;
-  const long before = g_allocations.load();
+  counted.allocations_in_warmup = test_support::AllocationsSoFar() - before_warmup;
+  const long before = test_support::AllocationsSoFar();
   for (int i = 0; i < steps; ++i) crowd->Step();
-  counted.allocations = g_allocations.load() - before;
+  counted.allocations = test_support::AllocationsSoFar() - before;
   for (const ActorRecord& a : crowd->TakeRecord().actors) counted.crossings += a.crossings.size();
   return counted;
 }
