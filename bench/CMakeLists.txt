@@ -13,3 +13,8 @@ add_executable(crowd_bench crowd_bench.cc)
 target_link_libraries(crowd_bench PRIVATE tauwalk::sim tauwalk::scene tauwalk::world
                                           benchmark::benchmark)
 tauwalk_warnings(crowd_bench)
+
+add_executable(pose_bench pose_bench.cc)
+target_link_libraries(pose_bench PRIVATE tauwalk::animation tauwalk::sim tauwalk::scene
+                                         tauwalk::world benchmark::benchmark)
+tauwalk_warnings(pose_bench)

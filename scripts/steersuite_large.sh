@@ -6,7 +6,8 @@
 #   scripts/steersuite_large.sh [TAUWALK] [CASE.xml ...]
 #
 # TAUWALK defaults to build/release/apps/tauwalk/tauwalk; the cases default to the list below, read
-# from ../shared/scenarios/steersuite beside the project.
+# from ../shared/scenarios/steersuite beside the project. `tauwalk bench --steersuite DIR` times the
+# same cases (kSteerSuiteLargeCases in apps/tauwalk/commands.h: keep the two lists alike).
 set -euo pipefail
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 tauwalk="${1:-$root_dir/build/release/apps/tauwalk/tauwalk}"

@@ -10,9 +10,11 @@ add_executable(tauwalk_cli
   progress_bar.cc
   bench_command.cc
   crowd_compare.cc
+  growth_plot.cc
   scene_input.cc
   summary.cc
-  diagnostics.cc)
+  diagnostics.cc
+  actor_selection.cc)
 set_target_properties(tauwalk_cli PROPERTIES OUTPUT_NAME tauwalk)
 # The viewer's page and three.js (viewer/node_modules, from scripts/setup.sh) are served from the
 # source tree; TAUWALK_VIEWER_DIR or --viewer-dir point elsewhere.

@@ -1,52 +1,244 @@
-// `tauwalk bench`: named crowd scenes stepped by tauwalk and by DetourCrowd, side by side.
+// `tauwalk bench`: named crowd scenes stepped by tauwalk and by DetourCrowd, side by side; with
+// --growth, sweeps of the crowd grid and a plot of how the time per actor-step grows.
 #include <fmt/core.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.h"
 #include "crowd_compare.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
+#include "growth_plot.h"
 #include "scene_input.h"
 #include "tauwalk/scene/builtin_scenes.h"
 
 namespace tauwalk::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr double kFrameNs = 1e9 / 60.0;
+// The default crowd grid's square, which the growth sweep's reference crowd stands on. [m]
+constexpr double kDefaultSideM = scene::CrowdGridSpec{}.size_m;
+// The growth plot's line colours (chart::LineColour), one per system.
+constexpr int kTauwalkColour = 0;
+constexpr int kDetourColour = 1;
 
 std::string Ns(double ns) { return fmt::format("{:.0f}", ns); }
 
 // The grids of docs/benchmarks.md.
 std::vector<std::string> DefaultBenchScenes() {
-  return {"grid-1000-0", "grid-1000-100", "grid-10000-0", "grid-10000-100", "grid-10000-1000",
-          "grid-10000-1000-500"};
+  return {"grid-1000-0",    "grid-1000-100",   "grid-10000-0",
+          "grid-10000-100", "grid-10000-1000", "grid-10000-1000-500"};
 }
+
+// A scene to bench and the name of its rows.
+struct NamedScene {
+  std::string name;
+  scene::SceneDesc scene;
+};
+
+// A crowd grid's name, or a scene file; a name that looks like a grid but is not one, or a file
+// that does not load, is reported.
+std::optional<scene::SceneDesc> ReadScene(const std::string& name, const std::string& path) {
+  if (const std::optional<scene::CrowdGridSpec> grid = scene::ParseCrowdGridName(name)) {
+    return scene::CrowdGridScene(*grid);
+  }
+  if (name.starts_with("grid-")) {
+    PrintError(fmt::format("{}: expected {}", name, scene::kCrowdGridGrammar));
+    return std::nullopt;
+  }
+  Result<scene::SceneDesc> loaded = LoadSceneInput(path);
+  if (!loaded.ok()) {
+    PrintErrors(loaded.errors());
+    return std::nullopt;
+  }
+  return std::move(loaded).value();
+}
+
+// The growth sweep's three panels and the scene names of each of their points, in the order
+// they are run.
+struct SweepPoint {
+  std::size_t panel = 0;
+  std::size_t line = 0;  // Of the panel's scene families (before the systems are crossed in).
+  std::string name;
+};
+
+struct Sweep {
+  std::vector<GrowthPanel> panels;    // One series per family and system, points still empty.
+  std::vector<std::size_t> families;  // Per panel.
+  std::vector<SweepPoint> points;
+};
+
+std::string GridName(int actors, int boxes, double side_m) {
+  return fmt::format("grid-{}-{}{}", actors, boxes,
+                     side_m == kDefaultSideM ? "" : fmt::format("-w{}", side_m));
+}
+
+// "1 box per 40 m²" for boxes per default square.
+std::string BoxShare(int boxes) {
+  if (boxes <= 0) return "no boxes";
+  const double area = kDefaultSideM * kDefaultSideM / boxes;
+  return fmt::format("1 box per {:.{}f} m²", area, area >= 10.0 ? 0 : 2);
+}
+
+Sweep MakeSweep(const GrowthOptions& g, bool detour) {
+  Sweep sweep;
+  const double crowd_density = g.crowd / (kDefaultSideM * kDefaultSideM);
+  const auto add_panel = [&](std::string title, std::string x_title, bool log_x,
+                             const std::vector<std::string>& families) {
+    GrowthPanel panel{std::move(title), std::move(x_title), log_x, {}};
+    // Per system, a line per family: the first solid, the others dashed.
+    for (const auto& [system, colour] :
+         {std::pair{"tauwalk", kTauwalkColour}, std::pair{"DetourCrowd", kDetourColour}}) {
+      if (colour == kDetourColour && !detour) continue;
+      for (std::size_t f = 0; f < families.size(); ++f) {
+        panel.series.push_back({system + families[f], colour, f > 0, {}});
+      }
+    }
+    sweep.panels.push_back(std::move(panel));
+    sweep.families.push_back(families.size());
+  };
+
+  // Actors at the reference crowd's density: the square grows with them (to whole metres).
+  std::vector<std::string> families;
+  for (const int boxes : g.actor_boxes) families.push_back(", " + BoxShare(boxes));
+  add_panel(fmt::format("Actors, {:.3g} per m²", crowd_density), "actors (log)", true, families);
+  for (std::size_t f = 0; f < g.actor_boxes.size(); ++f) {
+    for (const int actors : g.actors) {
+      const double side =
+          std::clamp(std::round(kDefaultSideM * std::sqrt(actors / (1.0 * g.crowd))),
+                     scene::kCrowdGridMinSide, scene::kCrowdGridMaxSide);
+      const int boxes = static_cast<int>(
+          std::lround(g.actor_boxes[f] * side * side / (kDefaultSideM * kDefaultSideM)));
+      sweep.points.push_back({0, f, GridName(actors, boxes, side)});
+    }
+  }
+  add_panel(
+      fmt::format("Boxes, {} actors on {:g} m × {:g} m", g.crowd, kDefaultSideM, kDefaultSideM),
+      "boxes (1 m × 1 m × 2 m)", false, {""});
+  for (const int boxes : g.boxes)
+    sweep.points.push_back({1, 0, GridName(g.crowd, boxes, kDefaultSideM)});
+  add_panel(fmt::format("Density, {} actors, no boxes", g.crowd), "actors per m² (log)", true,
+            {""});
+  for (const double side : g.sides) sweep.points.push_back({2, 0, GridName(g.crowd, 0, side)});
+  return sweep;
+}
+
+// The panel's quantity of a scene, as it was made (a crowded square holds fewer than asked for).
+double PanelX(std::size_t panel, const scene::SceneDesc& s) {
+  const double actors = static_cast<double>(s.actors.size());
+  if (panel == 0) return actors;
+  if (panel == 1) {
+    return static_cast<double>(
+        std::count_if(s.obstacles.begin(), s.obstacles.end(),
+                      [](const auto& o) { return o.id.starts_with("box_"); }));
+  }
+  const std::optional<scene::CrowdGridSpec> spec = scene::ParseCrowdGridName(s.name);
+  const double side = spec ? spec->size_m : kDefaultSideM;
+  return actors / (side * side);
+}
+
+// The plot's file while it is made: ".<name>.tmp-<pid>" beside it, opened before the sweep runs
+// (so that a path that cannot be written is found first), renamed into place when written,
+// removed otherwise.
+class PendingFile {
+ public:
+  explicit PendingFile(const std::string& path) : path_(path) {
+    const fs::path target(path);
+    std::error_code ec;
+    if (path.empty() || path.ends_with('/') || fs::is_directory(target, ec)) {
+      error_ = "is a folder, not a file name";
+      return;
+    }
+    temp_ = target.parent_path() /
+            fmt::format(".{}.tmp-{}", target.filename().string(), static_cast<long>(getpid()));
+    file_.open(temp_, std::ios::binary | std::ios::trunc);
+    if (!file_) {
+      error_ = fmt::format("cannot write {}: {}", temp_.string(), std::strerror(errno));
+      temp_.clear();
+    }
+  }
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+  ~PendingFile() {
+    if (temp_.empty()) return;
+    file_.close();
+    std::error_code ec;
+    fs::remove(temp_, ec);
+  }
+
+  // Why the file cannot be written; empty when it can.
+  const std::string& error() const { return error_; }
+
+  bool Commit(const std::string& bytes) {
+    file_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file_.close();
+    if (!file_) {
+      error_ = fmt::format("cannot write {}", temp_.string());
+      return false;
+    }
+    std::error_code ec;
+    fs::rename(temp_, path_, ec);
+    if (ec) {
+      error_ = fmt::format("cannot rename {} to {}: {}", temp_.string(), path_, ec.message());
+      return false;
+    }
+    temp_.clear();
+    return true;
+  }
+
+ private:
+  std::string path_;
+  fs::path temp_;
+  std::ofstream file_;
+  std::string error_;
+};
 
 }  // namespace
 
 int BenchCommand(const BenchOptions& options) {
-  const std::vector<std::string> names =
-      options.scenes.empty() ? DefaultBenchScenes() : options.scenes;
+  const bool growth = !options.growth.output.empty();
+  std::optional<PendingFile> plot;
+  std::optional<Sweep> sweep;
+  std::vector<std::pair<std::string, std::string>> names;  // Row name, path.
+  if (growth) {
+    plot.emplace(options.growth.output);
+    if (!plot->error().empty()) {
+      PrintError(fmt::format("{}: {}", options.growth.output, plot->error()));
+      return kExitBadInput;
+    }
+    sweep = MakeSweep(options.growth, !options.no_detour);
+    for (const SweepPoint& p : sweep->points) names.emplace_back(p.name, p.name);
+  } else {
+    for (const std::string& name : options.scenes) names.emplace_back(name, name);
+    if (!options.steersuite_dir.empty()) {
+      for (const char* c : kSteerSuiteLargeCases) {
+        names.emplace_back(fs::path(c).stem().string(),
+                           (fs::path(options.steersuite_dir) / c).string());
+      }
+    }
+    if (names.empty()) {
+      for (const std::string& name : DefaultBenchScenes()) names.emplace_back(name, name);
+    }
+  }
   // Every scene is read (and checked) before anything is run.
-  std::vector<scene::SceneDesc> scenes;
-  for (const std::string& name : names) {
-    if (const std::optional<scene::CrowdGridSpec> grid = scene::ParseCrowdGridName(name)) {
-      scenes.push_back(scene::CrowdGridScene(*grid));
-      continue;
-    }
-    if (name.rfind("grid-", 0) == 0) {
-      PrintError(fmt::format("{}: expected grid-<actors>-<boxes>[-<low obstacles>][-s<seed>]", name));
-      return kExitBadInput;
-    }
-    Result<scene::SceneDesc> loaded = LoadSceneInput(name);
-    if (!loaded.ok()) {
-      PrintErrors(loaded.errors());
-      return kExitBadInput;
-    }
-    scenes.push_back(std::move(loaded).value());
+  std::vector<NamedScene> scenes;
+  for (const auto& [name, path] : names) {
+    std::optional<scene::SceneDesc> read = ReadScene(name, path);
+    if (!read) return kExitBadInput;
+    scenes.push_back({name, std::move(*read)});
   }
 
   BenchSpec spec;
@@ -69,22 +261,31 @@ int BenchCommand(const BenchOptions& options) {
     }
     fmt::print("{}\n", line);
   };
-  fmt::print("tauwalk bench: {} s measured after {} s, median of {} run{}, dt 1/60 s, tauwalk on {} "
-             "thread{}, DetourCrowd on 1\n",
-             options.seconds, spec.warmup_steps * spec.dt_s, spec.runs, spec.runs == 1 ? "" : "s",
-             spec.threads, spec.threads == 1 ? "" : "s");
-  const std::vector<std::string> header = {"scene",          "system",     "ns/actor-step",
-                                           "min-max",        "actors/60Hz", "setup s",
-                                           "heap/actor kB",  "arrived",    "overlaps/actor",
-                                           "box hits/actor"};
+  const std::string conditions = fmt::format(
+      "{} s measured after {} s, median of {} run{}, dt 1/60 s, tauwalk on {} thread{}, "
+      "DetourCrowd on 1",
+      options.seconds, spec.warmup_steps * spec.dt_s, spec.runs, spec.runs == 1 ? "" : "s",
+      spec.threads, spec.threads == 1 ? "" : "s");
+  fmt::print("tauwalk bench: {}\n", conditions);
+  const std::vector<std::string> header = {
+      "scene",   "system",        "ns/actor-step", "min-max",        "actors/60Hz",
+      "setup s", "heap/actor kB", "arrived",       "overlaps/actor", "box hits/actor"};
   row(header);
   if (md) row(std::vector<std::string>(header.size(), "---"));
   std::fflush(stdout);
-  std::vector<std::string> ratios;
+  std::vector<std::string> notes;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    std::vector<CrowdMeasure> measures = {MeasureTauwalk(scenes[i], spec)};
-    if (!options.no_detour) {
-      Result<CrowdMeasure> detour = MeasureDetourCrowd(scenes[i], spec);
+    const NamedScene& s = scenes[i];
+    std::vector<CrowdMeasure> measures = {MeasureTauwalk(s.scene, spec)};
+    if (options.no_detour) {
+      // tauwalk alone, as asked.
+    } else if (s.scene.actors.size() > static_cast<std::size_t>(kDetourCrowdMostAgents)) {
+      notes.push_back(
+          fmt::format("{}: DetourCrowd not run: its proximity grid links up to 4 items per "
+                      "agent with 16 bits, enough for {} agents, not {}",
+                      s.name, kDetourCrowdMostAgents, s.scene.actors.size()));
+    } else {
+      Result<CrowdMeasure> detour = MeasureDetourCrowd(s.scene, spec);
       if (!detour.ok()) {
         PrintErrors(detour.errors());
         return kExitFailure;
@@ -93,22 +294,49 @@ int BenchCommand(const BenchOptions& options) {
     }
     for (const CrowdMeasure& m : measures) {
       const CrowdQuality& q = m.quality;
-      row({names[i], m.system, Ns(m.median_ns()),
+      row({s.name, m.system, Ns(m.median_ns()),
            fmt::format("{}-{}", Ns(m.min_ns()), Ns(m.max_ns())),
            fmt::format("{:.0f}", kFrameNs / std::max(m.median_ns(), 1e-9)),
            fmt::format("{:.2f}", m.setup_s), fmt::format("{:.1f}", m.bytes_per_actor / 1024.0),
            fmt::format("{}/{}", q.arrived, q.actors), fmt::format("{:.3f}", q.overlaps_per_actor),
            fmt::format("{:.3f}", q.obstacle_hits_per_actor)});
+      if (sweep) {
+        const SweepPoint& p = sweep->points[i];
+        const std::size_t system = m.system == "tauwalk" ? 0 : 1;
+        GrowthSeries& series =
+            sweep->panels[p.panel].series[system * sweep->families[p.panel] + p.line];
+        series.points.push_back({PanelX(p.panel, s.scene), m.median_ns(), s.name});
+      }
     }
     if (measures.size() == 2) {
-      ratios.push_back(fmt::format("{}: DetourCrowd takes {:.2f}x tauwalk's time per actor-step",
-                                   names[i], measures[1].median_ns() /
-                                                 std::max(measures[0].median_ns(), 1e-9)));
+      notes.push_back(
+          fmt::format("{}: DetourCrowd takes {:.2f}x tauwalk's time per actor-step", s.name,
+                      measures[1].median_ns() / std::max(measures[0].median_ns(), 1e-9)));
     }
     std::fflush(stdout);
   }
-  if (!ratios.empty()) fmt::print("\n");
-  for (const std::string& r : ratios) fmt::print("{}{}\n", md ? "- " : "", r);
+  if (!notes.empty()) fmt::print("\n");
+  for (const std::string& n : notes) fmt::print("{}{}\n", md ? "- " : "", n);
+  if (!sweep) return kExitOk;
+
+  std::vector<std::string> caption = {
+      fmt::format("Median time per actor-step of each scene (tauwalk bench: {}).", conditions),
+      fmt::format("Crowd grids (scene::CrowdGridScene): starts 1 m apart, 100 m trips (half the "
+                  "side on a smaller square); a crowded square holds fewer than asked for, and "
+                  "each point is at the count made.")};
+  if (!options.no_detour) {
+    caption.push_back(
+        fmt::format("DetourCrowd on tauwalk's navigation mesh, RecastDemo's "
+                    "settings; not run above {} agents (its proximity grid's 16-bit links).",
+                    kDetourCrowdMostAgents));
+  }
+  if (!plot->Commit(GrowthPlotSvg("tauwalk bench --growth: time per actor-step as the crowd "
+                                  "grows",
+                                  caption, sweep->panels))) {
+    PrintError(fmt::format("{}: {}", options.growth.output, plot->error()));
+    return kExitFailure;
+  }
+  fmt::print("\nwrote {}\n", options.growth.output);
   return kExitOk;
 }
 

@@ -18,13 +18,15 @@ struct RunOptions {
   animation::PoseConfig pose;      // Full-body animation (frame rate).
   bool quiet = false;              // Nothing on stdout, no progress bar; errors still go to stderr.
   bool progress = false;           // A progress bar on stderr even when it is not a terminal.
-  // No full-body animation: no BVH, no scene.glb, no posed figures (large crowds, benchmarks).
-  bool animate = true;
+  // The actors posed (full-body animation): `all`, `none` (--no-animation), or indices, ranges and
+  // ids, e.g. "0,3,10-19" (actor_selection.h). Only those get a BVH, a place in scene.glb and
+  // posed figures; none posed: no BVH, no scene.glb (large crowds, benchmarks).
+  std::string animate = "all";
 };
 
 // `tauwalk run [SCENE] [-o DIR] ...`: simulates, evaluates, animates, writes trace.json,
-// metrics.json, scene.json, report.html, <actor>.bvh for every actor and scene.glb to DIR, prints
-// a summary.
+// metrics.json, scene.json, report.html, <actor>.bvh for every posed actor and scene.glb to DIR,
+// prints a summary.
 int RunCommand(const RunOptions& options);
 
 // `tauwalk validate FILE...`: every error of every file; "FILE: ok (...)" for the good ones.
@@ -70,21 +72,50 @@ struct ViewOptions {
 // (/viewer/) and three.js (/three/) are served; any other request gets 404 and a line on stderr.
 int ViewCommand(const ViewOptions& options);
 
+// `tauwalk bench --growth OUT.svg`: how the time per actor-step grows, in three sweeps of
+// scene::CrowdGridScene, each a panel of the plot written to OUT.svg.
+struct GrowthOptions {
+  std::string output;  // The plot; empty: no sweep.
+  // The reference crowd: this many actors on the default 200 m square. The obstacle and density
+  // sweeps have this many actors; the actors sweep keeps its density.
+  int crowd = 10000;
+  // Actors, on squares scaled to keep the reference crowd's density; one line per entry of
+  // `actor_boxes`, boxes per 200 m square, scaled with the square.
+  std::vector<int> actors = {1000, 2000, 5000, 10000, 20000, 50000, 100000};
+  std::vector<int> actor_boxes = {0, 1000};
+  // The reference crowd among them (not more: boxes keep starts 1.7 m off, and 3000 boxes on the
+  // 200 m square leave room for 9,102 of 10,000 actors; 10,000 boxes, of which 5,274 fit, for 2,016).
+  std::vector<int> boxes = {0, 100, 300, 1000, 2000};
+  std::vector<double> sides = {400, 283, 200, 141, 100};  // The reference crowd on them. [m]
+};
+
 struct BenchOptions {
-  // Built-in crowd grids ("grid-<actors>-<boxes>[-<low>][-s<seed>]") or scene files; empty: the
-  // grids of docs/benchmarks.md.
+  // Built-in crowd grids (scene::kCrowdGridGrammar) or scene files; empty: the grids of
+  // docs/benchmarks.md (none when `steersuite_dir` or a growth sweep is given).
   std::vector<std::string> scenes;
+  // SteerSuite's large cases (kSteerSuiteLargeCases), read from this folder, after `scenes`.
+  std::string steersuite_dir;
   int runs = 3;            // Fresh crowds per scene and system; the median is reported.
   double seconds = 5.0;    // Simulated time measured, after 2 s of setting off.
   int threads = 1;         // tauwalk's.
   bool no_detour = false;  // tauwalk alone.
   bool markdown = false;
+  GrowthOptions growth;  // With an output: its sweeps instead of `scenes`.
 };
+
+// The larger SteerSuite test cases (hundreds to a thousand agents), as scripts/steersuite_large.sh
+// runs them.
+inline constexpr const char* kSteerSuiteLargeCases[] = {
+    "hallway-one-way.xml",  "hallway-two-way.xml", "bottleneck-evacuation-2.xml",
+    "bottleneck-squeeze.xml", "office-complex.xml", "4-way-oncomming.xml"};
 
 // `tauwalk bench [SCENE...]`: per scene, tauwalk's locomotion layer and DetourCrowd (RecastDemo's
 // settings) stepped on the same mesh: ns per actor-step (median, min-max), actors per 60 Hz
 // frame, setup time, heap per actor, and the quality of what they did (arrived, body overlaps,
-// bumps into boxes), then the ratio of their times.
+// bumps into boxes), then the ratio of their times. DetourCrowd is left out, with a note, for a
+// scene of more than kDetourCrowdMostAgents actors. With a growth output, the sweep's scenes are
+// benched the same way and the plot is written (to a temporary file beside it, renamed into
+// place at the end; a path that cannot be written is bad input, found before anything runs).
 int BenchCommand(const BenchOptions& options);
 
 // The names SceneCommand accepts.

@@ -3,6 +3,7 @@
 #include <DetourCrowd.h>
 #include <DetourNavMesh.h>
 #include <DetourNavMeshQuery.h>
+#include <fmt/core.h>
 #include <malloc.h>
 
 #include <algorithm>
@@ -25,6 +26,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int kSampleEverySteps = 6;     // 10 Hz at 60 Hz.
+constexpr int kBenchHistorySteps = 16;   // SimConfig::history_steps of tauwalk's crowd.
 constexpr double kArrivedWithinM = 0.5;
 constexpr double kKneeHeightM = 0.5;     // Boxes above this are bumped into, not stepped over.
 // DetourCrowd as the figures were measured: RecastDemo's crowd tool, agents of 0.3 m at
@@ -171,6 +173,9 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
   config.dt_s = spec.dt_s;
   config.threads = spec.threads;
   config.max_time_s = 1e5;  // The bench decides how long.
+  // As a game embeds the crowd: reading it as it goes, keeping no more of the past than the last
+  // steps (the walk is the same; the heap per actor is what such an owner pays).
+  config.history_steps = kBenchHistorySteps;
   CrowdMeasure m;
   m.system = "tauwalk";
   std::vector<double> radii;
@@ -194,6 +199,12 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
 }
 
 Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const BenchSpec& spec) {
+  if (scene.actors.size() > static_cast<std::size_t>(kDetourCrowdMostAgents)) {
+    return Error{ErrorCode::kInvalidValue, "", "/actors",
+                 fmt::format("DetourCrowd's proximity grid links up to 4 items per agent with "
+                             "16 bits: at most {} agents, not {}",
+                             kDetourCrowdMostAgents, scene.actors.size())};
+  }
   const world::World world(scene);
   std::vector<Vec2> points;
   for (const scene::ActorDesc& a : scene.actors) {

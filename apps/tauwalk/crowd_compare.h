@@ -41,8 +41,15 @@ struct CrowdMeasure {
   double max_ns() const;
 };
 
+// DetourCrowd finds neighbours in a dtProximityGrid whose ids and links are 16 bits (unsigned
+// short, 0xffff for none), holding an item per cell an agent's box touches: up to 4 per agent
+// (dtCrowd::init sizes the pool so). Past 0xffff / 4 agents the links can wrap and the lists loop:
+// at 50,000 agents one step did not end in 8 minutes.
+inline constexpr int kDetourCrowdMostAgents = 0xffff / 4;
+
 CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec);
-// Fails when DetourCrowd cannot be set up on the scene (the mesh, an agent off it).
+// Fails when DetourCrowd cannot be set up on the scene (more than kDetourCrowdMostAgents actors,
+// the mesh, an agent off it).
 Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const BenchSpec& spec);
 
 }  // namespace tauwalk::cli

@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
+#include "tauwalk/scene/builtin_scenes.h"
 
 namespace tauwalk::cli {
 namespace {
@@ -71,8 +72,16 @@ void AddRunOptions(CLI::App& run, RunOptions& options) {
                "Print nothing on stdout and show no progress bar (errors still go to stderr)");
   run.add_flag("--progress", options.progress,
                "Show the progress bar on stderr even when it is not a terminal");
-  run.add_flag("!--no-animation", options.animate,
-               "Write no BVH, no scene.glb and no posed figures: the locomotion only (crowds)");
+  CLI::Option* animate =
+      run.add_option("--animate", options.animate,
+                     "Actors to pose and export (BVH, scene.glb, posed figures): all, none, or "
+                     "indices from 0, ranges and actor ids, e.g. 0,3,10-19")
+          ->capture_default_str();
+  run.add_flag_callback(
+         "--no-animation", [&options] { options.animate = "none"; },
+         "Write no BVH, no scene.glb and no posed figures: the locomotion only (crowds); the same "
+         "as --animate none")
+      ->excludes(animate);
 }
 
 int Main(int argc, char** argv) {
@@ -125,19 +134,59 @@ int Main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Time tauwalk's locomotion layer against DetourCrowd on crowd scenes");
   bench->add_option("scenes", bench_options.scenes,
-                    "grid-<actors>-<boxes>[-<low obstacles>][-s<seed>] or scene files "
-                    "(default: the grids of docs/benchmarks.md)");
-  bench->add_option("--runs", bench_options.runs, "Runs per scene and system (median reported)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  bench->add_option("--seconds", bench_options.seconds, "Simulated seconds measured per run")
-      ->check(CLI::Range(0.1, 3600.0))
-      ->capture_default_str();
+                    std::string(scene::kCrowdGridGrammar) +
+                        " or scene files (default: the grids of docs/benchmarks.md)");
+  bench->add_option("--steersuite", bench_options.steersuite_dir,
+                    "Also SteerSuite's large cases, from this folder (scenarios/steersuite)")
+      ->check(CLI::ExistingDirectory);
+  CLI::Option* runs =
+      bench->add_option("--runs", bench_options.runs, "Runs per scene and system (median reported)")
+          ->check(CLI::Range(1, 100))
+          ->capture_default_str();
+  CLI::Option* seconds =
+      bench->add_option("--seconds", bench_options.seconds, "Simulated seconds measured per run")
+          ->check(CLI::Range(0.1, 3600.0))
+          ->capture_default_str();
   bench->add_option("--threads", bench_options.threads, "tauwalk's threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   bench->add_flag("--no-detour", bench_options.no_detour, "Run tauwalk alone");
   bench->add_flag("--markdown", bench_options.markdown, "Print a Markdown table");
+  GrowthOptions& growth = bench_options.growth;
+  constexpr const char* kGrowthGroup = "Growth sweep";
+  CLI::Option* growth_out =
+      bench->add_option("--growth", growth.output,
+                        "Sweep actors, boxes and density instead of SCENES, and plot the time per "
+                        "actor-step to this SVG file (--runs and --seconds default to 1)")
+          ->group(kGrowthGroup)
+          ->excludes(bench->get_option("scenes"))
+          ->excludes(bench->get_option("--steersuite"));
+  const auto growth_list = [&](const char* name, auto& values, const char* what) {
+    return bench->add_option(name, values, what)
+        ->group(kGrowthGroup)
+        ->needs(growth_out)
+        ->delimiter(',')
+        ->capture_default_str();
+  };
+  bench->add_option("--growth-crowd", growth.crowd,
+                    "Actors of the reference crowd, on the 200 m square: the boxes and density "
+                    "sweeps' crowd, and the actors sweep's density")
+      ->group(kGrowthGroup)
+      ->needs(growth_out)
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  growth_list("--growth-actors", growth.actors,
+              "Actors of the actors sweep, on squares keeping the reference density")
+      ->check(CLI::Range(1, 1000000));
+  growth_list("--growth-actor-boxes", growth.actor_boxes,
+              "Boxes per 200 m square in the actors sweep, a line each (scaled with the square)")
+      ->check(CLI::Range(0, 1000000));
+  growth_list("--growth-boxes", growth.boxes, "Boxes of the boxes sweep, among the reference crowd")
+      ->check(CLI::Range(0, 1000000));
+  growth_list("--growth-sides", growth.sides,
+              "Sides of the density sweep's squares [m], the reference crowd on each")
+      ->check(CLI::Range(scene::kCrowdGridMinSide, scene::kCrowdGridMaxSide))
+      ->check(kFinite);
 
   try {
     app.parse(argc, argv);
@@ -151,7 +200,14 @@ int Main(int argc, char** argv) {
   if (scene->parsed()) return SceneCommand(scene_name);
   if (realism->parsed()) return RealismCommand(realism_options);
   if (view->parsed()) return ViewCommand(view_options);
-  if (bench->parsed()) return BenchCommand(bench_options);
+  if (bench->parsed()) {
+    // A sweep is many scenes: one short run each unless asked otherwise.
+    if (growth_out->count() > 0) {
+      if (runs->count() == 0) bench_options.runs = 1;
+      if (seconds->count() == 0) bench_options.seconds = 1.0;
+    }
+    return BenchCommand(bench_options);
+  }
   return kExitBadInput;  // require_subcommand(1) makes this unreachable.
 }
 

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
+#include "actor_selection.h"
 #include "commands.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
@@ -66,6 +68,25 @@ std::string FormatSteerBenchLine(const eval::SteerBenchScores& scores) {
       m.effort_j_per_kg, m.length_ratio);
 }
 
+// "posed: 3 of 20 actors (0,3,10-19), 2400 frames at 60 fps" — which actors have a BVH, a place in
+// scene.glb and posed figures.
+std::string FormatPosedLine(const sim::RunRecord& run, const std::vector<bool>& posed,
+                            std::size_t frames, double fps) {
+  const std::size_t n = run.actors.size();
+  const std::size_t count = static_cast<std::size_t>(std::count(posed.begin(), posed.end(), true));
+  if (count == 0) return "posed: none: no BVH, no scene.glb, no posed figures\n";
+  std::string which;
+  if (count <= 3) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (posed[i]) which += (which.empty() ? "" : ", ") + run.actors[i].name;
+    }
+  } else {
+    which = count == n ? fmt::format("0-{}", n - 1) : FormatActorSelection(posed);
+  }
+  return fmt::format("posed: {} of {} actor{} ({}), {} frames at {:g} fps\n", count, n,
+                     n == 1 ? "" : "s", which, frames, fps);
+}
+
 std::string WithNewline(std::string text) {
   if (text.empty() || text.back() != '\n') text += '\n';
   return text;
@@ -85,6 +106,13 @@ int RunCommand(const RunOptions& options) {
     PrintErrors(config.errors());
     return kExitBadInput;
   }
+  const Result<std::vector<bool>> posed = ParseActorSelection(options.animate, scene.value());
+  if (!posed.ok()) {
+    PrintErrors(posed.errors());
+    return kExitBadInput;
+  }
+  const std::size_t posed_count =
+      static_cast<std::size_t>(std::count(posed->begin(), posed->end(), true));
 
   const world::World world(scene.value());
   // On stderr, so that stdout keeps only the summary; cleared before the summary is printed.
@@ -113,24 +141,26 @@ int RunCommand(const RunOptions& options) {
   const eval::SteerBenchScores steerbench = eval::ScoreSteerBench(
       world, run.value(), eval::RoutesFromScene(scene.value()), steerbench_config);
 
-  // Full-body animation of every actor: one BVH each, and all of them in scene.glb; its figures,
-  // measured on the posed joints, go into metrics.json.
+  // Full-body animation of the actors --animate selects (all by default): one BVH each, and all
+  // of them in scene.glb; their figures, measured on the posed joints, go into metrics.json. The
+  // others keep their locomotion (trace, gait figures, report map) and are not posed at all.
   std::vector<io::OutputFile> bvh_files;
   std::vector<io::GltfActor> animated;
-  std::vector<eval::AnimationMetrics> animation_metrics;
+  std::vector<std::optional<eval::AnimationMetrics>> animation_metrics;
+  if (posed_count > 0) animation_metrics.resize(run->actors.size());
   std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "report.html",
                                     "scene.glb"};
   std::size_t frames = 0;
-  for (const sim::ActorRecord& actor : run->actors) {
-    if (!options.animate) break;
-    progress.Update("animating", static_cast<int>(animated.size()),
-                    static_cast<int>(run->actors.size()),
+  for (std::size_t i = 0; i < run->actors.size(); ++i) {
+    if (!posed.value()[i]) continue;
+    const sim::ActorRecord& actor = run->actors[i];
+    progress.Update("animating", static_cast<int>(animated.size()), static_cast<int>(posed_count),
                     fmt::format("actors posed · {} frames", frames));
     io::GltfActor a;
     a.name = actor.name;
     a.skeleton = animation::MakeSkeleton(actor.body);
     a.clip = animation::SynthesizeClip(actor, a.skeleton, world, options.pose);
-    animation_metrics.push_back(eval::MeasureAnimation(a.skeleton, a.clip, actor, world));
+    animation_metrics[i] = eval::MeasureAnimation(a.skeleton, a.clip, actor, world);
     bvh_files.push_back({BvhFileName(actor.name, taken), io::BvhToText(a.skeleton, a.clip)});
     frames += a.clip.frames.size();
     animated.push_back(std::move(a));
@@ -150,7 +180,7 @@ int RunCommand(const RunOptions& options) {
                                                              options.config.perception.range_m})},
   };
   for (io::OutputFile& file : bvh_files) files.push_back(std::move(file));
-  if (options.animate) {
+  if (posed_count > 0) {
     const Result<std::vector<std::uint8_t>> glb = io::WriteGlb(world, animated);
     if (!glb.ok()) {
       progress.Clear();
@@ -170,8 +200,9 @@ int RunCommand(const RunOptions& options) {
     std::vector<std::string> paths;
     for (const io::OutputFile& file : files)
       paths.push_back(FullPath(options.output_dir, file.name));
-    fmt::print("{}{}{}{}", FormatRunSummary(scene.value(), world, run.value(), metrics),
+    fmt::print("{}{}{}{}{}", FormatRunSummary(scene.value(), world, run.value(), metrics),
                FormatSteerBenchLine(steerbench), FormatRealismSummary(metrics_json, trace_json),
+               FormatPosedLine(run.value(), posed.value(), frames, options.pose.fps),
                FormatWrittenFiles(paths));
   }
   return kExitOk;

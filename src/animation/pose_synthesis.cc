@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -183,28 +184,40 @@ class FootTrack {
       next.yaw = s.to_yaw;
       stances_.push_back(next);
     }
+    sorted_ = std::is_sorted(stances_.begin(), stances_.end(),
+                             [](const Stance& a, const Stance& b) { return a.to_s < b.to_s; });
   }
 
   // The stance under way at t (heel strike to toe-off), or null while the foot swings.
   const Stance* CurrentStance(double t) const {
-    for (std::size_t k = 0; k < stances_.size(); ++k) {
-      if (t <= stances_[k].to_s) return t >= stances_[k].from_s || k == 0 ? &stances_[k] : nullptr;
-    }
-    return &stances_.back();
+    const std::size_t k = FirstEndingAtOrAfter(t);
+    if (k == stances_.size()) return &stances_.back();
+    return t >= stances_[k].from_s || k == 0 ? &stances_[k] : nullptr;
   }
 
   FootPose At(double t) const {
     // Stance k spans [stances_[k].from_s, stances_[k].to_s]; swing k lies between stance k and k+1.
-    for (std::size_t k = 0; k < stances_.size(); ++k) {
-      if (t <= stances_[k].to_s) {
-        if (t >= stances_[k].from_s || k == 0) return StanceAt(stances_[k], t);
-        return SwingAt(k - 1, t);
-      }
-    }
-    return StanceAt(stances_.back(), t);
+    const std::size_t k = FirstEndingAtOrAfter(t);
+    if (k == stances_.size()) return StanceAt(stances_.back(), t);
+    if (t >= stances_[k].from_s || k == 0) return StanceAt(stances_[k], t);
+    return SwingAt(k - 1, t);
   }
 
  private:
+  // The first stance k with t <= stances_[k].to_s (stances_.size() when none): a binary search
+  // when the toe-offs are in order, as a foot's swings are, else a scan that finds the same.
+  std::size_t FirstEndingAtOrAfter(double t) const {
+    if (sorted_) {
+      const auto it = std::lower_bound(stances_.begin(), stances_.end(), t,
+                                       [](const Stance& s, double time) { return s.to_s < time; });
+      return static_cast<std::size_t>(it - stances_.begin());
+    }
+    for (std::size_t k = 0; k < stances_.size(); ++k) {
+      if (t <= stances_[k].to_s) return k;
+    }
+    return stances_.size();
+  }
+
   double StepTime() const { return actor_.body.step_time; }
 
   FootPose StanceAt(const Stance& s, double t) const {
@@ -314,6 +327,7 @@ class FootTrack {
   const PoseConfig& config_;
   std::vector<Stance> stances_;
   std::vector<std::size_t> swings_;
+  bool sorted_ = true;
 };
 
 // The support pattern: between consecutive landings the pelvis bobs once (lowest at each heel
@@ -424,56 +438,45 @@ double HipToAnkle(double thigh, double shank, double knee) {
   return std::sqrt(thigh * thigh + shank * shank + 2.0 * thigh * shank * std::cos(knee));
 }
 
-// A centred moving average over `half_window` frames each way.
-std::vector<double> MovingAverage(const std::vector<double>& values, int half_window) {
-  const int n = static_cast<int>(values.size());
-  std::vector<double> out(values.size());
-  for (int i = 0; i < n; ++i) {
-    double sum = 0.0;
-    int count = 0;
-    for (int j = std::max(0, i - half_window); j <= std::min(n - 1, i + half_window); ++j) {
-      sum += values[static_cast<std::size_t>(j)];
-      ++count;
-    }
-    out[static_cast<std::size_t>(i)] = sum / count;
-  }
-  return out;
+// The joints a pose sets, found once. The skeleton is MakeSkeleton's: all of them are there.
+struct Joints {
+  int hips = -1;
+  int spine[3] = {-1, -1, -1};
+  int neck = -1;
+  int head = -1;
+  Chain left{};
+  Chain right{};
+};
+
+Joints FindJoints(const Skeleton& skeleton) {
+  Joints j;
+  j.hips = skeleton.Find("Hips");
+  j.spine[0] = skeleton.Find("Spine");
+  j.spine[1] = skeleton.Find("Spine1");
+  j.spine[2] = skeleton.Find("Spine2");
+  j.neck = skeleton.Find("Neck");
+  j.head = skeleton.Find("Head");
+  j.left = ChainOf(skeleton, "Left");
+  j.right = ChainOf(skeleton, "Right");
+  TAUWALK_ASSERT(j.hips == 0 && j.neck >= 0 && j.head >= 0 && j.left.toe >= 0 && j.right.toe >= 0);
+  return j;
+}
+
+// Half a smoothing window in frames, at least one. [frames]
+int HalfWindowFrames(double window_s, double fps) {
+  return std::max(1, static_cast<int>(std::round(0.5 * window_s * fps)));
 }
 
 }  // namespace
 
-Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
-                    const world::World& world, const PoseConfig& config) {
-  const body::Body& body = actor.body;
-  const int hips = skeleton.Find("Hips");
-  const int spine[3] = {skeleton.Find("Spine"), skeleton.Find("Spine1"), skeleton.Find("Spine2")};
-  const int neck = skeleton.Find("Neck");
-  const int head = skeleton.Find("Head");
-  const Chain left = ChainOf(skeleton, "Left");
-  const Chain right = ChainOf(skeleton, "Right");
-  TAUWALK_ASSERT(hips == 0 && neck >= 0 && head >= 0 && left.toe >= 0 && right.toe >= 0);
-
-  const FootModel left_model = MakeFootModel(skeleton, body, left.toe);
-  const FootModel right_model = MakeFootModel(skeleton, body, right.toe);
-  const FootTrack left_track(actor, sim::Foot::kLeft, left_model, config);
-  const FootTrack right_track(actor, sim::Foot::kRight, right_model, config);
-  const SupportTrack support(actor);
-
-  const double scale = body.height / kReferenceHeightM;
-  const double thigh = skeleton.joints[left.leg].offset.norm();
-  const double shank = skeleton.joints[left.foot].offset.norm();
-  const double reach = kMaxReach * (thigh + shank);
-  const double nominal_stance_s = body.step_time * (1.0 + body.double_support);
-
-  Clip clip;
-  clip.fps = config.fps;
-  // On past the end time until the last foot to land is flat on the ground.
-  const double end_s = actor.time_s + (actor.footsteps.empty() ? 0.0 : kFootFlatSteps * body.step_time);
-  const int frames = static_cast<int>(std::ceil(end_s * config.fps - 1e-9)) + 1;
-
-  // First pass: feet, pelvis in the ground plane and its bobbing height; and the highest the pelvis
-  // may be for both feet to stay within reach.
+// What a frame needs of the support at one grid time: the feet, the pelvis in the ground plane
+// and the heights the stance leg gives and both legs allow. The pose of a frame reads it at its
+// own time and, for the pelvis height, at the grid times around it.
+struct PoseSampler::Impl {
+  static constexpr std::int64_t kNoFrame = std::numeric_limits<std::int64_t>::min();
   struct FrameState {
+    // The frame it is of, in the cache; kNoFrame: none (empty, or between frames).
+    std::int64_t frame = kNoFrame;
     FootPose feet[2];
     Vec2 pelvis = Vec2::Zero();
     double heading = 0.0;
@@ -482,10 +485,44 @@ Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
     double allowed_y = 0.0;
     SupportPhase phase;
   };
-  std::vector<FrameState> states(static_cast<std::size_t>(frames));
-  for (int i = 0; i < frames; ++i) {
-    FrameState& f = states[static_cast<std::size_t>(i)];
-    const double t = i / config.fps;
+
+  Impl(const sim::ActorRecord& actor_in, const Skeleton& skeleton_in, const world::World& world_in,
+       const PoseConfig& config_in)
+      : actor(actor_in),
+        skeleton(skeleton_in),
+        world(world_in),
+        config(config_in),
+        joints(FindJoints(skeleton_in)),
+        left_model(MakeFootModel(skeleton_in, actor_in.body, joints.left.toe)),
+        right_model(MakeFootModel(skeleton_in, actor_in.body, joints.right.toe)),
+        left_track(actor_in, sim::Foot::kLeft, left_model, config),
+        right_track(actor_in, sim::Foot::kRight, right_model, config),
+        support(actor_in) {
+    TAUWALK_ASSERT(std::isfinite(config.fps) && config.fps > 0.0 && config.fps <= 1000.0);
+    const body::Body& body = actor.body;
+    scale = body.height / kReferenceHeightM;
+    thigh = skeleton.joints[static_cast<std::size_t>(joints.left.leg)].offset.norm();
+    shank = skeleton.joints[static_cast<std::size_t>(joints.left.foot)].offset.norm();
+    reach = kMaxReach * (thigh + shank);
+    nominal_stance_s = body.step_time * (1.0 + body.double_support);
+    arm_swing = DegToRad(config.arm_swing_deg) * body.speed / body::kReferenceSpeed;
+    elbow = DegToRad(config.elbow_flexion_deg);
+    // On past the end time until the last foot to land is flat on the ground.
+    const double end_s =
+        actor.time_s + (actor.footsteps.empty() ? 0.0 : kFootFlatSteps * body.step_time);
+    frames = static_cast<int>(std::ceil(end_s * config.fps - 1e-9)) + 1;
+    give_way_half = HalfWindowFrames(kGiveWayWindowS, config.fps);
+    stance_half = HalfWindowFrames(kStanceHeightWindowS, config.fps);
+    // A frame's pelvis height reads the frames within two give-way half windows (a minimum, then
+    // an average of minima) and one stance half window, which is the shorter; a sample between
+    // two frames reads those of both.
+    reach_frames = std::max(2 * give_way_half, stance_half);
+    cache.resize(static_cast<std::size_t>(2 * reach_frames + 2));
+  }
+
+  // The support state at frame position `position`, i.e. time position / fps.
+  void ComputeState(double position, FrameState& f) const {
+    const double t = position / config.fps;
     f.feet[0] = left_track.At(t);
     f.feet[1] = right_track.At(t);
     const sim::RootKey root = sim::RootAt(actor, t);
@@ -499,14 +536,16 @@ Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
     f.twist = -DegToRad(config.pelvis_twist_deg) * f.phase.envelope * f.phase.side *
               std::cos(kPi * f.phase.u);
     const Quat pelvis_rotation = Quat(AngleAxisd(f.heading + 0.5 * kPi + f.twist, Vec3::UnitY()));
+    // The highest the pelvis may be for both feet to stay within reach.
     f.allowed_y = kInfinity;
     // The pelvis height is the one the leg that landed last gives with its knee flexed as people
     // flex it in stance: lowest just after heel strike (loading), highest at mid stance.
     double latest_landing = -kInfinity;
     f.stance_y = kInfinity;
     for (int side = 0; side < 2; ++side) {
-      const int up_leg = side == 0 ? left.up_leg : right.up_leg;
-      const Vec3 hip_offset = pelvis_rotation * skeleton.joints[up_leg].offset;
+      const int up_leg = side == 0 ? joints.left.up_leg : joints.right.up_leg;
+      const Vec3 hip_offset =
+          pelvis_rotation * skeleton.joints[static_cast<std::size_t>(up_leg)].offset;
       const Vec2 hip = f.pelvis + Horizontal(hip_offset);
       const Vec3& ankle = f.feet[side].ankle;
       const double horizontal = (hip - Horizontal(ankle)).norm();
@@ -518,56 +557,98 @@ Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
       const Stance* stance = (side == 0 ? left_track : right_track).CurrentStance(t);
       if (stance == nullptr || stance->from_s < latest_landing) continue;
       latest_landing = stance->from_s;
-      const double duration = std::isfinite(stance->to_s) ? stance->to_s - stance->from_s
-                                                           : nominal_stance_s;
+      const double duration =
+          std::isfinite(stance->to_s) ? stance->to_s - stance->from_s : nominal_stance_s;
       const double phase =
           std::isfinite(stance->from_s) ? Clamp01((t - stance->from_s) / duration) : 1.0;
       f.stance_y = height_with_leg(
           std::min(reach, HipToAnkle(thigh, shank, StanceKneeFlexion(phase, config))));
     }
   }
-  // The pelvis gives way where a foot would be out of reach: a moving minimum then a moving average
-  // of the allowed height, which never exceeds it, so the feet stay on their footsteps.
-  const int half_window =
-      std::max(1, static_cast<int>(std::round(0.5 * kGiveWayWindowS * config.fps)));
-  std::vector<double> minimum(static_cast<std::size_t>(frames));
-  for (int i = 0; i < frames; ++i) {
-    double m = kInfinity;
-    for (int j = std::max(0, i - half_window); j <= std::min(frames - 1, i + half_window); ++j) {
-      m = std::min(m, states[static_cast<std::size_t>(j)].allowed_y);
+
+  // The support state of frame `frame`, from the cache when it holds it. The ring has a slot for
+  // each frame a sample reads (within reach_frames of the two frames around it), so one sample's
+  // reads never evict each other, and a sample a frame after the last reuses all but one.
+  const FrameState& StateAt(std::int64_t frame) {
+    const std::int64_t size = static_cast<std::int64_t>(cache.size());
+    FrameState& f = cache[static_cast<std::size_t>((frame % size + size) % size)];
+    if (f.frame != frame) {
+      ComputeState(static_cast<double>(frame), f);
+      f.frame = frame;
     }
-    minimum[static_cast<std::size_t>(i)] = m;
+    return f;
   }
 
-  std::vector<double> stance_heights(static_cast<std::size_t>(frames));
-  for (int i = 0; i < frames; ++i) {
-    stance_heights[static_cast<std::size_t>(i)] = states[static_cast<std::size_t>(i)].stance_y;
+  bool OnGrid(std::int64_t frame) const { return frame >= 0 && frame < frames; }
+
+  // The pelvis height at frame `frame`: the height the stance knee gives, averaged so that the
+  // hand-over from one stance leg to the other at heel strike is seamless, or lower where a foot
+  // would be out of reach (the pelvis gives way: a moving minimum then a moving average of the
+  // allowed height, which never exceeds it, so the feet stay on their footsteps). The windows are
+  // cut short at the ends of the clip.
+  double PelvisHeightAt(std::int64_t frame) {
+    double allowed_sum = 0.0;
+    int allowed_count = 0;
+    for (std::int64_t a = frame - give_way_half; a <= frame + give_way_half; ++a) {
+      if (!OnGrid(a)) continue;
+      double minimum = kInfinity;
+      for (std::int64_t b = a - give_way_half; b <= a + give_way_half; ++b) {
+        if (OnGrid(b)) minimum = std::min(minimum, StateAt(b).allowed_y);
+      }
+      allowed_sum += minimum;
+      ++allowed_count;
+    }
+    double stance_sum = 0.0;
+    int stance_count = 0;
+    for (std::int64_t k = frame - stance_half; k <= frame + stance_half; ++k) {
+      if (!OnGrid(k)) continue;
+      stance_sum += StateAt(k).stance_y;
+      ++stance_count;
+    }
+    return std::min(stance_sum / stance_count, allowed_sum / allowed_count);
   }
-  const std::vector<double> stance_height = MovingAverage(
-      stance_heights, std::max(1, static_cast<int>(std::round(0.5 * kStanceHeightWindowS *
-                                                                config.fps))));
-  const std::vector<double> allowed_height = MovingAverage(minimum, half_window);
 
-  clip.frames.resize(static_cast<std::size_t>(frames));
-  const double arm_swing = DegToRad(config.arm_swing_deg) * body.speed / body::kReferenceSpeed;
-  const double elbow = DegToRad(config.elbow_flexion_deg);
-  for (int i = 0; i < frames; ++i) {
-    const FrameState& f = states[static_cast<std::size_t>(i)];
-    const double t = i / config.fps;
-    const double pelvis_y = std::min(stance_height[static_cast<std::size_t>(i)],
-                                     allowed_height[static_cast<std::size_t>(i)]);
+  // The pose at frame position x (in [0, frames - 1]). On a frame, everything is that frame's;
+  // between two, the support state is worked out at x itself and the pelvis height, which is
+  // filtered on the frame grid, is interpolated linearly between theirs.
+  void Sample(double x, Pose* out) {
+    const std::int64_t frame = static_cast<std::int64_t>(std::floor(x));
+    const double fraction = x - static_cast<double>(frame);
+    double pelvis_y = PelvisHeightAt(frame);
+    const FrameState* state = nullptr;
+    if (fraction > 0.0) {
+      const double next_y = PelvisHeightAt(frame + 1);
+      pelvis_y += fraction * (next_y - pelvis_y);
+      ComputeState(x, between);
+      state = &between;
+    } else {
+      state = &StateAt(frame);
+    }
+    const FrameState& f = *state;
+    const double t = x / config.fps;
 
-    Pose& pose = clip.frames[static_cast<std::size_t>(i)];
-    pose.rotations.assign(skeleton.joints.size(), Quat::Identity());
+    Pose& pose = *out;
+    const std::size_t joint_count = skeleton.joints.size();
+    if (pose.rotations.size() != joint_count) {
+      pose.rotations.assign(joint_count, Quat::Identity());
+    } else {
+      std::fill(pose.rotations.begin(), pose.rotations.end(), Quat::Identity());
+    }
+    const auto rotation = [&pose](int joint) -> Quat& {
+      return pose.rotations[static_cast<std::size_t>(joint)];
+    };
+    const auto offset = [this](int joint) -> const Vec3& {
+      return skeleton.joints[static_cast<std::size_t>(joint)].offset;
+    };
     pose.root_position = Ground(f.pelvis, pelvis_y);
     const Quat pelvis_world = Quat(AngleAxisd(f.heading + 0.5 * kPi + f.twist, Vec3::UnitY()));
-    pose.rotations[static_cast<std::size_t>(hips)] = pelvis_world;
+    rotation(joints.hips) = pelvis_world;
 
     // Legs: two-bone IK, the knee bending toward where the foot points.
     for (int side = 0; side < 2; ++side) {
-      const Chain& c = side == 0 ? left : right;
+      const Chain& c = side == 0 ? joints.left : joints.right;
       const FootPose& foot = f.feet[side];
-      const Vec3 hip = pose.root_position + pelvis_world * skeleton.joints[c.up_leg].offset;
+      const Vec3 hip = pose.root_position + pelvis_world * offset(c.up_leg);
       const Vec3 to_ankle = foot.ankle - hip;
       const double distance = to_ankle.norm();
       const Vec3 down = to_ankle / distance;
@@ -582,44 +663,41 @@ Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
       const double hip_angle = std::acos(cos_hip);
       const Vec3 knee = hip + thigh * (std::cos(hip_angle) * down + std::sin(hip_angle) * forward);
       const Vec3 hinge = forward.cross(down);
-      const Matrix3d thigh_world = Frame(hinge, knee - hip) *
-                                   Frame(Vec3::UnitX(), skeleton.joints[c.leg].offset).transpose();
-      const Matrix3d shank_world = Frame(hinge, foot.ankle - knee) *
-                                   Frame(Vec3::UnitX(), skeleton.joints[c.foot].offset).transpose();
+      const Matrix3d thigh_world =
+          Frame(hinge, knee - hip) * Frame(Vec3::UnitX(), offset(c.leg)).transpose();
+      const Matrix3d shank_world =
+          Frame(hinge, foot.ankle - knee) * Frame(Vec3::UnitX(), offset(c.foot)).transpose();
       const Quat thigh_q = Quat(thigh_world).normalized();
       const Quat shank_q = Quat(shank_world).normalized();
-      pose.rotations[static_cast<std::size_t>(c.up_leg)] =
-          (pelvis_world.conjugate() * thigh_q).normalized();
-      pose.rotations[static_cast<std::size_t>(c.leg)] =
-          (thigh_q.conjugate() * shank_q).normalized();
-      pose.rotations[static_cast<std::size_t>(c.foot)] =
-          (shank_q.conjugate() * foot.rotation).normalized();
-      pose.rotations[static_cast<std::size_t>(c.toe)] = PitchDown(foot.toe_bend);
+      rotation(c.up_leg) = (pelvis_world.conjugate() * thigh_q).normalized();
+      rotation(c.leg) = (thigh_q.conjugate() * shank_q).normalized();
+      rotation(c.foot) = (shank_q.conjugate() * foot.rotation).normalized();
+      rotation(c.toe) = PitchDown(foot.toe_bend);
     }
 
     // Trunk counter-rotation: the thorax turns against the pelvis; the neck undoes it so the head
     // stays facing the way the walker goes.
     Quat thorax = pelvis_world;
-    for (const int joint : spine) {
-      const Quat turn(AngleAxisd(-2.0 * f.twist / 3.0, Vec3::UnitY()));
-      pose.rotations[static_cast<std::size_t>(joint)] = turn;
+    const Quat turn(AngleAxisd(-2.0 * f.twist / 3.0, Vec3::UnitY()));  // the same at all three
+    for (const int joint : joints.spine) {
+      rotation(joint) = turn;
       thorax = thorax * turn;
     }
-    pose.rotations[static_cast<std::size_t>(neck)] = Quat(AngleAxisd(f.twist, Vec3::UnitY()));
+    rotation(joints.neck) = Quat(AngleAxisd(f.twist, Vec3::UnitY()));
     const double glance =
         GlancePitch(actor, world, t, f.pelvis, DegToRad(config.glance_pitch_max_deg));
-    pose.rotations[static_cast<std::size_t>(head)] = PitchDown(glance);
+    rotation(joints.head) = PitchDown(glance);
 
     // Arms swing opposite to the legs, the elbows slightly bent, more so in the forward swing.
     for (int side = 0; side < 2; ++side) {
-      const Chain& c = side == 0 ? left : right;
+      const Chain& c = side == 0 ? joints.left : joints.right;
       const double outward = side == 0 ? 1.0 : -1.0;
       const double leg_forward = side == 0 ? f.phase.left_forward : -f.phase.left_forward;
       const double swing = -arm_swing * f.phase.envelope * leg_forward;
       const Quat shoulder_world = thorax;  // the clavicle stays at rest
       const Vec3 arm_direction =
           (thorax * Vec3(0.12 * outward, -std::cos(swing), std::sin(swing))).normalized();
-      const Vec3 arm_rest = shoulder_world * skeleton.joints[c.fore_arm].offset.normalized();
+      const Vec3 arm_rest = shoulder_world * offset(c.fore_arm).normalized();
       const Quat arm_world =
           (Quat::FromTwoVectors(arm_rest, arm_direction) * shoulder_world).normalized();
       Vec3 thorax_forward = thorax * Vec3::UnitZ();
@@ -627,14 +705,72 @@ Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
       thorax_forward.normalize();
       const double bend = elbow + 0.5 * std::max(0.0, swing);
       const Vec3 fore_direction = std::cos(bend) * arm_direction + std::sin(bend) * thorax_forward;
-      const Vec3 fore_rest = arm_world * skeleton.joints[c.hand].offset.normalized();
+      const Vec3 fore_rest = arm_world * offset(c.hand).normalized();
       const Quat fore_world =
           (Quat::FromTwoVectors(fore_rest, fore_direction) * arm_world).normalized();
-      pose.rotations[static_cast<std::size_t>(c.arm)] =
-          (shoulder_world.conjugate() * arm_world).normalized();
-      pose.rotations[static_cast<std::size_t>(c.fore_arm)] =
-          (arm_world.conjugate() * fore_world).normalized();
+      rotation(c.arm) = (shoulder_world.conjugate() * arm_world).normalized();
+      rotation(c.fore_arm) = (arm_world.conjugate() * fore_world).normalized();
     }
+  }
+
+  const sim::ActorRecord& actor;
+  const Skeleton& skeleton;
+  const world::World& world;
+  const PoseConfig config;
+  const Joints joints;
+  // Referenced by the tracks: declared before them.
+  const FootModel left_model;
+  const FootModel right_model;
+  const FootTrack left_track;
+  const FootTrack right_track;
+  const SupportTrack support;
+  double scale = 1.0;
+  double thigh = 0.0;
+  double shank = 0.0;
+  double reach = 0.0;
+  double nominal_stance_s = 0.0;
+  double arm_swing = 0.0;
+  double elbow = 0.0;
+  int frames = 1;
+  int give_way_half = 1;  // [frames]
+  int stance_half = 1;    // [frames]
+  int reach_frames = 2;   // [frames]
+  // The support states of the latest frames read, a ring of 2 * reach_frames + 2.
+  std::vector<FrameState> cache;
+  FrameState between;  // The support state of the last sample between frames.
+};
+
+PoseSampler::PoseSampler(const sim::ActorRecord& actor, const Skeleton& skeleton,
+                         const world::World& world, const PoseConfig& config)
+    : impl_(std::make_unique<Impl>(actor, skeleton, world, config)) {}
+PoseSampler::PoseSampler(PoseSampler&&) noexcept = default;
+PoseSampler& PoseSampler::operator=(PoseSampler&&) noexcept = default;
+PoseSampler::~PoseSampler() = default;
+
+int PoseSampler::frame_count() const { return impl_->frames; }
+double PoseSampler::fps() const { return impl_->config.fps; }
+double PoseSampler::duration_s() const { return (impl_->frames - 1) / impl_->config.fps; }
+
+void PoseSampler::SampleFrame(int frame, Pose* out) {
+  TAUWALK_ASSERT(out != nullptr && frame >= 0 && frame < impl_->frames);
+  impl_->Sample(static_cast<double>(frame), out);
+}
+
+void PoseSampler::SampleAt(double t_s, Pose* out) {
+  TAUWALK_ASSERT(out != nullptr && std::isfinite(t_s));
+  impl_->Sample(std::clamp(t_s * impl_->config.fps, 0.0, static_cast<double>(impl_->frames - 1)),
+                out);
+}
+
+Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
+                    const world::World& world, const PoseConfig& config) {
+  PoseSampler sampler(actor, skeleton, world, config);
+  Clip clip;
+  clip.fps = config.fps;
+  clip.frames.resize(static_cast<std::size_t>(sampler.frame_count()));
+  // In order: each frame works out one new support state, the rest come from the sampler's cache.
+  for (int i = 0; i < sampler.frame_count(); ++i) {
+    sampler.SampleFrame(i, &clip.frames[static_cast<std::size_t>(i)]);
   }
   return clip;
 }

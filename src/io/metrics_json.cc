@@ -235,11 +235,12 @@ Json ActorJson(const eval::ActorMetrics& actor, const eval::AnimationMetrics* an
 }  // namespace
 
 std::string MetricsToJson(const eval::RunMetrics& metrics,
-                          const std::vector<eval::AnimationMetrics>& animation,
+                          const std::vector<std::optional<eval::AnimationMetrics>>& animation,
                           const eval::SteerBenchScores* steerbench) {
   Json actors = Json::array();
   for (std::size_t i = 0; i < metrics.actors.size(); ++i) {
-    actors.push_back(ActorJson(metrics.actors[i], i < animation.size() ? &animation[i] : nullptr));
+    const bool posed = i < animation.size() && animation[i].has_value();
+    actors.push_back(ActorJson(metrics.actors[i], posed ? &*animation[i] : nullptr));
   }
 
   Json json = Json::object();

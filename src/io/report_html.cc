@@ -653,7 +653,7 @@ std::string ReportToHtml(const world::World& world, const sim::RunRecord& run,
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += fmt::format("<title>tauwalk run: {}</title>\n", scene);
-  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, report::kDetailStyle);
+  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, report::DetailStyle());
   out += fmt::format("<h1>tauwalk run: {}</h1>\n", scene);
   out += fmt::format(
       "<p class=\"facts\"><span>{} {}</span><span>{} of {} reached the goal</span><span>run {} s "

@@ -27,7 +27,6 @@ constexpr double kMarginM = 0.08;
 constexpr int kPathSamples = 48;
 // Margins of the plot in the svg. [px]
 constexpr double kLeftPx = 56.0, kRightPx = 16.0, kBottomPx = 42.0;
-constexpr double kLinePx = 15.0;  // Text line height.
 constexpr int kHeaderLines = 3;   // The heading, the lead swing, the trail swing.
 // Another obstacle under the swings is drawn at most this far above the feet's highest point. [m]
 constexpr double kOthersAboveM = 0.3;

@@ -29,8 +29,6 @@ constexpr double kPxPerS = 60.0;
 constexpr double kMinPlotPx = 520.0, kMaxPlotPx = 1100.0;
 constexpr double kPlotHeightPx = 220.0;
 constexpr double kLeftPx = 56.0, kRightPx = 16.0;
-constexpr double kLinePx = 15.0;   // Text line height.
-constexpr double kCharPx = 6.2;    // Width of a character of the 11 px font, for laying out labels.
 constexpr double kStripPx = 30.0;  // The footfall rows under the plot: left, then right.
 
 // The obstacles an actor met: those it decided about, then those it crossed (recorded or
@@ -197,32 +195,6 @@ std::string DecisionText(const sim::Decision& d) {
   return fmt::format("{}, τ {} s", sim::ActionName(d.action), Fixed(d.tau_s, 2));
 }
 
-// Legend entries (swatch and name) laid out left to right, wrapping at `width`: their positions,
-// and the rows used.
-struct Legend {
-  struct Entry {
-    double x = 0.0;  // [px]
-    int row = 0;
-  };
-  std::vector<Entry> at;
-  int rows = 1;
-};
-
-Legend LayOutLegend(const std::vector<std::string>& names, double left, double width) {
-  Legend legend;
-  double x = left;
-  for (const std::string& name : names) {
-    const double w = 30.0 + static_cast<double>(CodePoints(name)) * kCharPx + 14.0;
-    if (x > left && x + w > left + width) {
-      x = left;
-      ++legend.rows;
-    }
-    legend.at.push_back({x, legend.rows - 1});
-    x += w;
-  }
-  return legend;
-}
-
 std::string PathData(const std::vector<Piece>& pieces, const Chart& c) {
   std::string d;
   for (const Piece& piece : pieces) {
@@ -291,9 +263,10 @@ void AppendLegend(std::string& out, const std::vector<std::string>& names,
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const double y = kLinePx * (1.0 + legend.at[i].row);
     out += fmt::format(
-        "<path d=\"M{} {}h24\" style=\"stroke:{};stroke-width:2\"/><text x=\"{}\" y=\"{}\">{}{}"
+        "<path d=\"M{} {}h{}\" style=\"stroke:{};stroke-width:2\"/><text x=\"{}\" y=\"{}\">{}{}"
         "</text>\n",
-        Px(legend.at[i].x), Px(y + 10.0), ActorColour(i), Px(legend.at[i].x + 30.0), Px(y + 14.0),
+        Px(legend.at[i].x), Px(y + 10.0), Fixed(Legend::kSwatchPx, 0), ActorColour(i),
+        Px(legend.at[i].x + Legend::kSwatchPx + 6.0), Px(y + 14.0),
         Escape(names[i]), lines[i].pieces.empty() ? " (not ahead in view)" : "");
   }
 }

@@ -135,6 +135,13 @@ constexpr int kTries = 200;              // Places tried for one thing before it
 constexpr double kBoxHalfDiagonal = 0.7071067811865476;  // Of a 1 m x 1 m box. [m]
 constexpr double kStartSpacing = 1.0;    // Between starts, and from a box's corner. [m]
 
+// The shortest decimal text that reads back as `x` ("141.4", "100").
+std::string ShortestText(double x) {
+  char text[32];
+  const auto [end, ec] = std::to_chars(text, text + sizeof(text), x);
+  return ec == std::errc() ? std::string(text, end) : std::to_string(x);
+}
+
 }  // namespace
 
 std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name) {
@@ -158,17 +165,35 @@ std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name) {
     out = static_cast<int>(v);
     return true;
   };
+  // Plain decimals only ("141.4"): from_chars would also take "inf", "1e3" and hexadecimal.
+  const auto side = [](std::string_view text, double& out) {
+    if (text.empty() || text.find_first_not_of("0123456789.") != std::string_view::npos) {
+      return false;
+    }
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size() && out >= kCrowdGridMinSide &&
+           out <= kCrowdGridMaxSide;
+  };
+  const auto tagged = [&](std::size_t k, char tag) {
+    return k < parts.size() && parts[k].starts_with(tag);
+  };
   CrowdGridSpec spec;
   std::size_t k = 0;
   if (parts.size() < 2 || !count(parts[k++], spec.actors) || !count(parts[k++], spec.boxes)) {
     return std::nullopt;
   }
-  if (k < parts.size() && !parts[k].starts_with('s') && !count(parts[k++], spec.low_obstacles)) {
+  if (k < parts.size() && !tagged(k, 'w') && !tagged(k, 's') &&
+      !count(parts[k++], spec.low_obstacles)) {
     return std::nullopt;
   }
-  if (k < parts.size()) {
+  if (tagged(k, 'w')) {
+    if (!side(parts[k].substr(1), spec.size_m)) return std::nullopt;
+    spec.trip_m = std::min(spec.trip_m, 0.5 * spec.size_m);
+    ++k;
+  }
+  if (tagged(k, 's')) {
     long long seed = 0;
-    if (!parts[k].starts_with('s') || !number(parts[k].substr(1), seed)) return std::nullopt;
+    if (!number(parts[k].substr(1), seed)) return std::nullopt;
     spec.seed = static_cast<std::uint64_t>(seed);
     ++k;
   }
@@ -179,8 +204,9 @@ std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name) {
 SceneDesc CrowdGridScene(const CrowdGridSpec& spec) {
   SceneDesc scene;
   scene.name = "grid-" + std::to_string(spec.actors) + "-" + std::to_string(spec.boxes) +
-               (spec.low_obstacles > 0 ? "-" + std::to_string(spec.low_obstacles) : "") + "-s" +
-               std::to_string(spec.seed);
+               (spec.low_obstacles > 0 ? "-" + std::to_string(spec.low_obstacles) : "") +
+               (spec.size_m != CrowdGridSpec().size_m ? "-w" + ShortestText(spec.size_m) : "") +
+               "-s" + std::to_string(spec.seed);
   SplitMix64 rng(spec.seed);
   const double half = 0.5 * spec.size_m;
   const auto anywhere = [&](double margin) {

@@ -6,7 +6,8 @@ if(TARGET tauwalk_cli)
             steersuite_command_test.cc view_command_test.cc bench_command_test.cc
             served_files_test.cc ${PROJECT_SOURCE_DIR}/apps/tauwalk/served_files.cc
             progress_bar_test.cc ${PROJECT_SOURCE_DIR}/apps/tauwalk/progress_bar.cc
-    DEPENDS nlohmann_json::nlohmann_json fmt::fmt)
+            actor_selection_test.cc ${PROJECT_SOURCE_DIR}/apps/tauwalk/actor_selection.cc
+    DEPENDS tauwalk::scene nlohmann_json::nlohmann_json fmt::fmt)
   # The command's own small parts, tested without running it.
   target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/tauwalk)
   target_compile_definitions(cli_test PRIVATE TAUWALK_CLI="$<TARGET_FILE:tauwalk_cli>")

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/cli_runner.h"
 
@@ -182,6 +186,115 @@ TEST_F(RunCommandTest, UnwritableOutputIsRuntimeFailure) {
   EXPECT_EQ(result.out, "");
   EXPECT_EQ(Entries(work()), (std::set<std::string>{"file"}));
   EXPECT_EQ(ReadFile(work() / "file"), "not a folder");
+}
+
+// Four walkers side by side on open ground, a few metres each: several actors, no SteerSuite.
+constexpr const char* kLanesScene = R"({
+  "format": "tauwalk.scene/1",
+  "name": "lanes",
+  "obstacles": [],
+  "actors": [
+    {"id": "ann", "start": [0, 0], "goal": [5, 0]},
+    {"id": "bob", "start": [0, 2], "goal": [5, 2]},
+    {"id": "cy", "start": [0, 4], "goal": [5, 4]},
+    {"id": "dee", "start": [0, 6], "goal": [5, 6]}
+  ]
+})";
+
+// The names of the nodes of a .glb's JSON chunk (a 12-byte header, then the chunk's length, type
+// and text).
+std::set<std::string> GlbNodeNames(const std::string& glb) {
+  EXPECT_GE(glb.size(), 20u);
+  if (glb.size() < 20) return {};
+  std::uint32_t length = 0;
+  std::memcpy(&length, glb.data() + 12, sizeof length);
+  const Json gltf = Json::parse(glb.substr(20, length));
+  std::set<std::string> names;
+  for (const Json& node : gltf["nodes"]) names.insert(node.value("name", ""));
+  return names;
+}
+
+TEST_F(RunCommandTest, AnimateListPosesAndExportsOnlyThoseActors) {
+  WriteFile(work() / "lanes.json", kLanesScene);
+  const CliResult result = Tauwalk({"run", "lanes.json", "-o", "out", "--animate", "bob, 2-3"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(Entries(work() / "out"),
+            (std::set<std::string>{"bob.bvh", "cy.bvh", "dee.bvh", "metrics.json", "report.html",
+                                   "scene.glb", "scene.json", "trace.json"}));
+  // Every actor walked and is in the trace and the figures; only the posed have posed figures.
+  const Json trace = Json::parse(ReadFile(work() / "out" / "trace.json"));
+  EXPECT_EQ(trace["actors"].size(), 4u);
+  const Json metrics = Json::parse(ReadFile(work() / "out" / "metrics.json"));
+  ASSERT_EQ(metrics["actors"].size(), 4u);
+  EXPECT_FALSE(metrics["actors"][0].contains("animation"));
+  for (int i = 1; i < 4; ++i) EXPECT_TRUE(metrics["actors"][i].contains("animation")) << i;
+  const std::set<std::string> nodes = GlbNodeNames(ReadFile(work() / "out" / "scene.glb"));
+  EXPECT_EQ(nodes.count("ann"), 0u);
+  for (const char* posed : {"bob", "cy", "dee"}) EXPECT_EQ(nodes.count(posed), 1u) << posed;
+  // The summary says which were posed.
+  EXPECT_NE(result.out.find("posed: 3 of 4 actors (bob, cy, dee)"), std::string::npos)
+      << result.out;
+}
+
+TEST_F(RunCommandTest, AnimatedActorsAreAsInAFullRun) {
+  WriteFile(work() / "lanes.json", kLanesScene);
+  ASSERT_EQ(Tauwalk({"run", "lanes.json", "-q", "-o", "all"}).exit_code, 0);
+  ASSERT_EQ(Tauwalk({"run", "lanes.json", "-q", "-o", "one", "--animate", "cy"}).exit_code, 0);
+  EXPECT_EQ(ReadFile(work() / "one" / "cy.bvh"), ReadFile(work() / "all" / "cy.bvh"));
+  EXPECT_EQ(ReadFile(work() / "one" / "trace.json"), ReadFile(work() / "all" / "trace.json"));
+  const Json all = Json::parse(ReadFile(work() / "all" / "metrics.json"));
+  const Json one = Json::parse(ReadFile(work() / "one" / "metrics.json"));
+  EXPECT_EQ(one["actors"][2]["animation"], all["actors"][2]["animation"]);
+}
+
+TEST_F(RunCommandTest, AnimateAllIsTheDefaultAndNoneIsNoAnimation) {
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "default"}).exit_code, 0);
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "all", "--animate", "all"}).exit_code, 0);
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "none", "--animate", "none"}).exit_code, 0);
+  ASSERT_EQ(Tauwalk({"run", "-q", "-o", "no", "--no-animation"}).exit_code, 0);
+  EXPECT_EQ(Entries(work() / "all"), kOutputFiles);
+  EXPECT_EQ(Entries(work() / "none"), Entries(work() / "no"));
+  for (const std::string& name : kOutputFiles) {
+    EXPECT_EQ(ReadFile(work() / "all" / name), ReadFile(work() / "default" / name)) << name;
+  }
+  for (const std::string& name : Entries(work() / "no")) {
+    EXPECT_EQ(ReadFile(work() / "none" / name), ReadFile(work() / "no" / name)) << name;
+  }
+}
+
+TEST_F(RunCommandTest, BadAnimateListIsBadInputNamingTheEntryAndWritesNothing) {
+  WriteFile(work() / "lanes.json", kLanesScene);
+  fs::create_directories(work() / "out");
+  WriteFile(work() / "out" / "earlier.txt", "from before");
+  // The list, and the entry the error names.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"4", "'4'"},
+      {"1-9", "'1-9'"},
+      {"3-1", "'3-1'"},
+      {"zed", "'zed'"},
+      {"0,,1", "empty"},
+      {"", "empty"},
+      {"all,1", "'all'"},
+      {"bob,eve", "'eve'"},
+      {"99999999999999999999999", "'99999999999999999999999'"}};
+  for (const auto& [list, named] : bad) {
+    const CliResult result = Tauwalk({"run", "lanes.json", "-o", "out", "--animate", list});
+    EXPECT_EQ(result.exit_code, 2) << list;
+    const auto errors = LinesStartingWith(result.err, "error:");
+    ASSERT_EQ(errors.size(), 1u) << list << "\n" << result.err;
+    EXPECT_NE(errors[0].find("--animate"), std::string::npos) << errors[0];
+    EXPECT_NE(errors[0].find(named), std::string::npos) << errors[0];
+    EXPECT_EQ(result.out, "") << list;
+  }
+  // Every bad entry of a list is reported, each on its line.
+  const CliResult two = Tauwalk({"run", "lanes.json", "-o", "out", "--animate", "zed,7,cy"});
+  EXPECT_EQ(two.exit_code, 2);
+  EXPECT_EQ(LinesStartingWith(two.err, "error:").size(), 2u) << two.err;
+  // --no-animation is --animate none: both at once is a usage error.
+  EXPECT_EQ(
+      Tauwalk({"run", "lanes.json", "-o", "out", "--no-animation", "--animate", "0"}).exit_code, 2);
+  EXPECT_EQ(Entries(work()), (std::set<std::string>{"lanes.json", "out"}));
+  EXPECT_EQ(Entries(work() / "out"), (std::set<std::string>{"earlier.txt"}));
 }
 
 // The reference checker (shared/tools/tracecheck.py) reads what the run wrote, and sees the same

@@ -136,5 +136,78 @@ TEST(ParseCrowdGridName, ReadsTheNamesCrowdGridSceneGives) {
   }
 }
 
+TEST(ParseCrowdGridName, ReadsASideAndHalvesTheTripsOfASmallerSquare) {
+  const std::optional<CrowdGridSpec> small = ParseCrowdGridName("grid-10000-0-w100");
+  ASSERT_TRUE(small.has_value());
+  EXPECT_EQ(small->actors, 10000);
+  EXPECT_EQ(small->boxes, 0);
+  EXPECT_EQ(small->size_m, 100.0);
+  EXPECT_EQ(small->trip_m, 50.0);
+  EXPECT_EQ(small->seed, 1u);
+  // A larger square keeps the default trips.
+  const std::optional<CrowdGridSpec> large = ParseCrowdGridName("grid-10000-0-w400");
+  ASSERT_TRUE(large.has_value());
+  EXPECT_EQ(large->size_m, 400.0);
+  EXPECT_EQ(large->trip_m, CrowdGridSpec().trip_m);
+  // Every part at once, a decimal side.
+  const std::optional<CrowdGridSpec> all = ParseCrowdGridName("grid-300-20-7-w141.4-s4");
+  ASSERT_TRUE(all.has_value());
+  EXPECT_EQ(all->low_obstacles, 7);
+  EXPECT_EQ(all->size_m, 141.4);
+  EXPECT_EQ(all->trip_m, 70.7);
+  EXPECT_EQ(all->seed, 4u);
+  for (const char* bad : {"grid-10-5-w", "grid-10-5-w9", "grid-10-5-w1000.5", "grid-10-5-winf",
+                          "grid-10-5-wnan", "grid-10-5-w1e2", "grid-10-5-w0x40", "grid-10-5-w-50",
+                          "grid-10-5-w50-w60", "grid-10-5-s2-w50", "grid-10-5-w50-3",
+                          "grid-10-5-w50.5.5", "grid-10-5-w50-"}) {
+    EXPECT_FALSE(ParseCrowdGridName(bad).has_value()) << bad;
+  }
+}
+
+TEST(CrowdGridScene, NamesItsSideAndReadsBackTheSameScene) {
+  CrowdGridSpec spec;
+  spec.actors = 200;
+  spec.boxes = 30;
+  spec.size_m = 60.5;
+  spec.trip_m = 30.25;
+  const SceneDesc scene = CrowdGridScene(spec);
+  EXPECT_EQ(scene.name, "grid-200-30-w60.5-s1");
+  const std::optional<CrowdGridSpec> read = ParseCrowdGridName(scene.name);
+  ASSERT_TRUE(read.has_value());
+  const SceneDesc again = CrowdGridScene(*read);
+  EXPECT_EQ(again.name, scene.name);
+  ASSERT_EQ(again.actors.size(), scene.actors.size());
+  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
+    EXPECT_EQ(again.actors[i].start, scene.actors[i].start) << i;
+    EXPECT_EQ(again.actors[i].goal, scene.actors[i].goal) << i;
+  }
+  ASSERT_EQ(again.obstacles.size(), scene.obstacles.size());
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    EXPECT_EQ(again.obstacles[i].center, scene.obstacles[i].center) << i;
+  }
+  // The default square is not named.
+  EXPECT_EQ(CrowdGridScene(*ParseCrowdGridName("grid-20-0-w200")).name, "grid-20-0-s1");
+}
+
+TEST(CrowdGridScene, ASmallerSquareHoldsTheCrowdCloserWithShorterTrips) {
+  const SceneDesc scene = CrowdGridScene(*ParseCrowdGridName("grid-400-10-w40"));
+  const Status status = ValidateScene(scene, scene.name);
+  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_EQ(scene.actors.size(), 400u);
+  for (const ActorDesc& a : scene.actors) {
+    EXPECT_NEAR((a.goal - a.start).norm(), 20.0, 1e-9) << a.id;
+    for (const Vec2& p : {a.start, a.goal}) {
+      EXPECT_LE(std::abs(p.x()), 20.0) << a.id;
+      EXPECT_LE(std::abs(p.y()), 20.0) << a.id;
+    }
+  }
+  for (const ObstacleDesc& o : scene.obstacles) {
+    EXPECT_LE(std::abs(o.center.x()), 20.0) << o.id;
+    EXPECT_LE(std::abs(o.center.y()), 20.0) << o.id;
+  }
+  // Starts 1 m apart fill a square only so far: more than it holds are left out.
+  EXPECT_LT(CrowdGridScene(*ParseCrowdGridName("grid-2000-0-w30")).actors.size(), 1000u);
+}
+
 }  // namespace
 }  // namespace tauwalk::scene

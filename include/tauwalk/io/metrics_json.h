@@ -2,6 +2,7 @@
 // and scripts.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,13 +18,14 @@ namespace tauwalk::io {
 //
 // `animation` holds the figures measured on each actor's posed clip (eval::MeasureAnimation), in
 // the order of metrics.actors: actor i gets an "animation" object (after "contacts") when i <
-// animation.size(). Empty (the default): no animation objects, as before.
+// animation.size() and animation[i] holds figures, so the actors that were posed are the ones
+// with one. Empty (the default): no animation objects, as before.
 //
 // `steerbench` (eval::ScoreSteerBench), when given, becomes a top-level "steerbench" object after
 // "actors": how collisions were counted, the composite02 weights, the mean over actors and the
 // scores of each actor. nullptr (the default): no steerbench object, as before.
 std::string MetricsToJson(const eval::RunMetrics& metrics,
-                          const std::vector<eval::AnimationMetrics>& animation = {},
+                          const std::vector<std::optional<eval::AnimationMetrics>>& animation = {},
                           const eval::SteerBenchScores* steerbench = nullptr);
 
 }  // namespace tauwalk::io

@@ -27,14 +27,24 @@ struct CrowdGridSpec {
   double speed = 1.4;     // [m/s]
   std::uint64_t seed = 1;
 };
-// Named "grid-<actors>-<boxes>[-<low>]-s<seed>". Starts keep 1 m from each other and from the
-// boxes; goals stay inside the square, clear of the boxes. Never fails: an actor or obstacle with
-// no free place after many tries is left out.
+// Named "grid-<actors>-<boxes>[-<low>][-w<side>]-s<seed>", the side only when it is not the
+// default 200 m (the trip and speed are not in the name). Starts keep 1 m from each other and from
+// the boxes; goals stay inside the square, clear of the boxes. Never fails: an actor or obstacle
+// with no free place after many tries is left out (so a small square holds fewer than asked for:
+// starts 1 m apart at random fill at most about 70 % of a square metre each).
 SceneDesc CrowdGridScene(const CrowdGridSpec& spec);
 
-// The spec a name "grid-<actors>-<boxes>[-<low>][-s<seed>]" asks for (the other fields at their
-// defaults; counts up to 1,000,000), as CrowdGridScene names its scenes; nothing for any other
-// name.
+// How a crowd grid is named, for messages and help texts.
+inline constexpr std::string_view kCrowdGridGrammar =
+    "grid-<actors>-<boxes>[-<low obstacles>][-w<side m>][-s<seed>]";
+// The sides a name may ask for. [m]
+inline constexpr double kCrowdGridMinSide = 10.0;
+inline constexpr double kCrowdGridMaxSide = 1000.0;
+
+// The spec a name of kCrowdGridGrammar asks for, as CrowdGridScene names its scenes: counts up to
+// 1,000,000; "-w<side>" a side within [kCrowdGridMinSide, kCrowdGridMaxSide] m (a decimal number,
+// "w141.4"), with trips of 100 m as on the default 200 m square, or half the side on a smaller one;
+// the other fields at their defaults. Nothing for any other name.
 std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name);
 
 }  // namespace tauwalk::scene
