@@ -221,8 +221,16 @@ TEST_F(BenchCommandTest, AGrowthPlotThatCannotBeWrittenIsBadInput) {
 }
 
 // SteerSuite's large cases, read from the suite's folder, in rows named by case.
+TEST_F(BenchCommandTest, ASteerSuiteFolderThatIsNotThereIsBadInput) {
+  const CliResult missing = Tauwalk({"bench", "--steersuite", "no-such-folder"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.out, "");
+  EXPECT_NE(missing.err.find("no-such-folder"), std::string::npos) << missing.err;
+}
+
 TEST_F(BenchCommandTest, SteerSuiteLargeCasesAreBenchedByName) {
   const std::string suite = std::string(TAUWALK_SHARED_DIR) + "/scenarios/steersuite";
+  if (!std::filesystem::exists(suite)) GTEST_SKIP() << "no SteerSuite cases at " << suite;
   const CliResult result =
       Tauwalk({"bench", "--steersuite", suite, "--runs", "1", "--seconds", "0.1", "--no-detour"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -232,9 +240,6 @@ TEST_F(BenchCommandTest, SteerSuiteLargeCasesAreBenchedByName) {
                                                                                  << result.out;
   }
   EXPECT_EQ(LinesStartingWith(result.out, "grid-").size(), 0u);  // Not the default grids too.
-  const CliResult missing = Tauwalk({"bench", "--steersuite", "no-such-folder"});
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_EQ(missing.out, "");
 }
 
 TEST_F(BenchCommandTest, ASceneFileIsBenchedToo) {
