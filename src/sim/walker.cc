@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "sim/root_motion.h"
 #include "tauwalk/affordance/affordance.h"
@@ -72,6 +73,13 @@ double IdFraction(const std::string& id) {
 double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
 int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
 
+// Along a polyline. [m]
+double PolylineLength(std::span<const Vec2> points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
 double PathLength(const scene::ActorDesc& desc) {
   double length = 0.0;
   Vec2 at = desc.start;
@@ -122,9 +130,7 @@ Walker::Walker(ActorId id, const scene::ActorDesc& desc, const body::Body& body,
   // Room for the walk the route asks for, with some to spare for detours and waits, so that the
   // record (one footstep and one root key a step) does not grow while the actors walk; and for
   // the buffers each step fills.
-  double route_length = 0.0;
-  for (std::size_t i = 1; i < route_.size(); ++i)
-    route_length += (route_[i] - route_[i - 1]).norm();
+  const double route_length = PolylineLength(route_);
   // A bounded history holds up to twice what it keeps before it lets the older half go, plus the
   // few root keys a stop and a wait add between two steps.
   const std::size_t kept =
@@ -1112,21 +1118,17 @@ void Walker::ForgetOldest() {
   if (keep == 0) return;
   // Once twice as many are held as are kept, the older half goes: a move within the capacity
   // reserved, a step's worth at a time on average, and no allocation.
-  const auto forget = [keep](auto& list) {
-    if (list.size() < 2 * keep) return;
-    list.erase(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(list.size() - keep));
+  const auto forget = [](auto& list, std::size_t full, std::size_t last) {
+    if (list.size() < full) return;
+    list.erase(list.begin(), list.end() - static_cast<std::ptrdiff_t>(last));
   };
   const std::size_t before = record_.footsteps.size();
-  forget(record_.footsteps);
+  forget(record_.footsteps, 2 * keep, keep);
   record_.first_footstep += static_cast<int>(before - record_.footsteps.size());
-  forget(record_.root);
+  forget(record_.root, 2 * keep, keep);
   // Decisions and crossings come an obstacle at a time, far fewer than steps: the last few do.
-  const auto forget_few = [](auto& list) {
-    if (list.size() < kDecisionsReserved) return;
-    list.erase(list.begin(), list.end() - static_cast<std::ptrdiff_t>(kDecisionsKept));
-  };
-  forget_few(record_.decisions);
-  forget_few(record_.crossings);
+  forget(record_.decisions, kDecisionsReserved, kDecisionsKept);
+  forget(record_.crossings, kDecisionsReserved, kDecisionsKept);
 }
 
 ActorRecord Walker::TakeRecord(double end_time) {
