@@ -14,6 +14,7 @@ add_executable(tauwalk_cli
   scene_input.cc
   summary.cc
   diagnostics.cc
+  file_bytes.cc
   actor_selection.cc)
 set_target_properties(tauwalk_cli PROPERTIES OUTPUT_NAME tauwalk)
 # The viewer's page and three.js (viewer/node_modules, from scripts/setup.sh) are served from the

@@ -25,10 +25,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kSampleEverySteps = 6;     // 10 Hz at 60 Hz.
-constexpr int kBenchHistorySteps = 16;   // SimConfig::history_steps of tauwalk's crowd.
+constexpr int kSampleEverySteps = 6;    // 10 Hz at 60 Hz.
+constexpr int kBenchHistorySteps = 16;  // SimConfig::history_steps of tauwalk's crowd.
 constexpr double kArrivedWithinM = 0.5;
-constexpr double kKneeHeightM = 0.5;     // Boxes above this are bumped into, not stepped over.
+constexpr double kKneeHeightM = 0.5;  // Boxes above this are bumped into, not stepped over.
 // DetourCrowd as the figures were measured: RecastDemo's crowd tool, agents of 0.3 m at
 // 1.4 m/s.
 constexpr float kDetourRadius = 0.3f;
@@ -58,7 +58,8 @@ class QualityMeter {
     // Bodies, hashed on cells as wide as the widest pair of them.
     const double cell = std::max(2.0 * largest_, 1e-3);
     cells_.clear();
-    for (std::size_t i = 0; i < positions.size(); ++i) cells_[Key(positions[i], cell, 0, 0)].push_back(i);
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      cells_[Key(positions[i], cell, 0, 0)].push_back(i);
     now_.clear();
     for (std::size_t i = 0; i < positions.size(); ++i) {
       for (int dz = -1; dz <= 1; ++dz) {
@@ -83,7 +84,8 @@ class QualityMeter {
       bool inside = false;
       for (const ObstacleId id : ids_) {
         const world::Obstacle& o = world_.obstacle(id);
-        inside = inside || (o.height > kKneeHeightM && world::DistanceTo(o, positions[i]) < radii_[i]);
+        inside =
+            inside || (o.height > kKneeHeightM && world::DistanceTo(o, positions[i]) < radii_[i]);
       }
       if (inside && !in_box_[i]) ++hits_;
       in_box_[i] = inside;
@@ -146,6 +148,7 @@ void MeasureRun(int run, const BenchSpec& spec, const world::World& world,
   }
   m.ns_per_actor_step.push_back(ns / (static_cast<double>(spec.measured_steps) * actors));
   if (meter) m.quality = Judge(*meter, positions(), scene);
+  meter.reset();  // Not counted in the heap below (with one run, the judged run is the last).
   if (run == spec.runs - 1) {
     m.bytes_per_actor = static_cast<double>(HeapInUse() - heap_before + extra_bytes) / actors;
   }
@@ -159,12 +162,14 @@ double Seconds(Clock::time_point since) {
 
 double CrowdMeasure::median_ns() const { return Median(ns_per_actor_step); }
 double CrowdMeasure::min_ns() const {
-  return ns_per_actor_step.empty() ? 0.0
-                                   : *std::min_element(ns_per_actor_step.begin(), ns_per_actor_step.end());
+  return ns_per_actor_step.empty()
+             ? 0.0
+             : *std::min_element(ns_per_actor_step.begin(), ns_per_actor_step.end());
 }
 double CrowdMeasure::max_ns() const {
-  return ns_per_actor_step.empty() ? 0.0
-                                   : *std::max_element(ns_per_actor_step.begin(), ns_per_actor_step.end());
+  return ns_per_actor_step.empty()
+             ? 0.0
+             : *std::max_element(ns_per_actor_step.begin(), ns_per_actor_step.end());
 }
 
 CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec) {
@@ -193,7 +198,8 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
       for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = crowd->state(i).position;
       return positions;
     };
-    MeasureRun(run, spec, world, scene, radii, heap_before, 0, [&] { crowd->Step(); }, read, m);
+    MeasureRun(
+        run, spec, world, scene, radii, heap_before, 0, [&] { crowd->Step(); }, read, m);
   }
   return m;
 }
@@ -233,8 +239,8 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
     const Clock::time_point begin = Clock::now();
     std::unique_ptr<dtCrowd, decltype(&dtFreeCrowd)> crowd(dtAllocCrowd(), &dtFreeCrowd);
     // dtCrowd::init takes the mesh as mutable; it only queries it.
-    if (!crowd || !crowd->init(std::max(n, 1), kDetourRadius,
-                               const_cast<dtNavMesh*>(mesh->detour_mesh()))) {
+    if (!crowd ||
+        !crowd->init(std::max(n, 1), kDetourRadius, const_cast<dtNavMesh*>(mesh->detour_mesh()))) {
       return Error{ErrorCode::kInvalidValue, "", "", "DetourCrowd could not be set up"};
     }
     // RecastDemo's four obstacle avoidance qualities (CrowdTool), the agents using the last.
@@ -261,13 +267,15 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
     const dtNavMeshQuery* query = crowd->getNavMeshQuery();
     const dtQueryFilter* filter = crowd->getFilter(0);
     for (const scene::ActorDesc& a : scene.actors) {
-      const float start[3] = {static_cast<float>(a.start.x()), 0.0f, static_cast<float>(a.start.y())};
+      const float start[3] = {static_cast<float>(a.start.x()), 0.0f,
+                              static_cast<float>(a.start.y())};
       const float goal[3] = {static_cast<float>(a.goal.x()), 0.0f, static_cast<float>(a.goal.y())};
       const int idx = crowd->addAgent(start, &ap);
       dtPolyRef ref = 0;
       float on_mesh[3];
-      if (idx < 0 || dtStatusFailed(query->findNearestPoly(goal, crowd->getQueryHalfExtents(),
-                                                            filter, &ref, on_mesh)) ||
+      if (idx < 0 ||
+          dtStatusFailed(
+              query->findNearestPoly(goal, crowd->getQueryHalfExtents(), filter, &ref, on_mesh)) ||
           ref == 0 || !crowd->requestMoveTarget(idx, ref, on_mesh)) {
         return Error{ErrorCode::kInvalidValue, "",
                      "/actors/" + std::to_string(&a - scene.actors.data()),
@@ -283,8 +291,9 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
       return positions;
     };
     const float dt = static_cast<float>(spec.dt_s);
-    MeasureRun(run, spec, world, scene, radii, heap_before, mesh_bytes,
-               [&] { crowd->update(dt, nullptr); }, read, m);
+    MeasureRun(
+        run, spec, world, scene, radii, heap_before, mesh_bytes,
+        [&] { crowd->update(dt, nullptr); }, read, m);
   }
   return m;
 }

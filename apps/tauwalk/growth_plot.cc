@@ -87,8 +87,9 @@ void AppendPanel(std::string& out, const GrowthPanel& panel, const Chart& c, dou
   }
   // Grid lines at the time ticks, under everything else.
   std::string grid;
-  for (double v = y_step; v <= c.y1 + 1e-9 * y_step; v += y_step) {
-    grid += fmt::format("M{} {}H{}", Px(c.left), Px(c.Y(v)), Px(c.right()));
+  // Each a whole number of steps, as the axis counts its ticks (no drift from adding steps up).
+  for (int i = 1; i * y_step <= c.y1 + 1e-9 * y_step; ++i) {
+    grid += fmt::format("M{} {}H{}", Px(c.left), Px(c.Y(i * y_step)), Px(c.right()));
   }
   if (!grid.empty()) out += fmt::format("<path class=\"grid\" d=\"{}\"/>\n", grid);
   if (log_x) {

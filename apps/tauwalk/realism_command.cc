@@ -22,6 +22,7 @@
 #include "commands.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
+#include "file_bytes.h"
 
 namespace tauwalk::cli {
 namespace {
@@ -280,12 +281,6 @@ std::string TableFor(const Json& metrics, const Json* trace, bool markdown) {
   return out;
 }
 
-std::optional<std::string> ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // metrics.json parsed, or nothing (after printing why) when it is missing or not a metrics file.
 std::optional<Json> LoadMetrics(const std::string& dir) {
   std::error_code ec;
@@ -294,7 +289,7 @@ std::optional<Json> LoadMetrics(const std::string& dir) {
     return std::nullopt;
   }
   const fs::path path = fs::path(dir) / "metrics.json";
-  const std::optional<std::string> text = ReadText(path);
+  const std::optional<std::string> text = ReadFileBytes(path);
   if (!text) {
     PrintError(
         fmt::format("{}: cannot read it (run `tauwalk run -o {}` first)", path.string(), dir));
@@ -377,7 +372,7 @@ int RealismCommand(const RealismOptions& options) {
   if (!metrics) return kExitBadInput;
   // trace.json only adds the body height (step length / H); without it that row is n/a.
   const Json trace =
-      Json::parse(ReadText(fs::path(options.dir) / "trace.json").value_or(""), nullptr, false);
+      Json::parse(ReadFileBytes(fs::path(options.dir) / "trace.json").value_or(""), nullptr, false);
   fmt::print("{}", TableFor(*metrics, trace.is_discarded() ? nullptr : &trace, options.markdown));
   return kExitOk;
 }

@@ -68,7 +68,7 @@ std::string FormatSteerBenchLine(const eval::SteerBenchScores& scores) {
       m.effort_j_per_kg, m.length_ratio);
 }
 
-// "posed: 3 of 20 actors (0,3,10-19), 2400 frames at 60 fps" — which actors have a BVH, a place in
+// "posed: 12 of 20 actors (0,3,10-19), 2400 frames at 60 fps" — which actors have a BVH, a place in
 // scene.glb and posed figures.
 std::string FormatPosedLine(const sim::RunRecord& run, const std::vector<bool>& posed,
                             std::size_t frames, double fps) {
@@ -81,7 +81,7 @@ std::string FormatPosedLine(const sim::RunRecord& run, const std::vector<bool>& 
       if (posed[i]) which += (which.empty() ? "" : ", ") + run.actors[i].name;
     }
   } else {
-    which = count == n ? fmt::format("0-{}", n - 1) : FormatActorSelection(posed);
+    which = FormatActorSelection(posed);
   }
   return fmt::format("posed: {} of {} actor{} ({}), {} frames at {:g} fps\n", count, n,
                      n == 1 ? "" : "s", which, frames, fps);
@@ -174,10 +174,10 @@ int RunCommand(const RunOptions& options) {
       {"scene.json", WithNewline(scene::SceneToJson(scene.value()))},
       // The realism rows are read back from metrics.json, as `tauwalk realism DIR` reads them;
       // the time lines start where the actors saw from (--view-range).
-      {"report.html", io::ReportToHtml(world, run.value(), metrics, &steerbench,
-                                       RealismTables(metrics_json, trace_json),
-                                       io::ReportOptions{.view_range_m =
-                                                             options.config.perception.range_m})},
+      {"report.html",
+       io::ReportToHtml(world, run.value(), metrics, &steerbench,
+                        RealismTables(metrics_json, trace_json),
+                        io::ReportOptions{.view_range_m = options.config.perception.range_m})},
   };
   for (io::OutputFile& file : bvh_files) files.push_back(std::move(file));
   if (posed_count > 0) {

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
+#include "file_bytes.h"
 #include "served_files.h"
 // Last: through <resolv.h> it defines `_res` as a macro, a name Eigen's headers (above, by way of
 // commands.h) use for a parameter.
@@ -33,14 +34,6 @@ constexpr const char* kViewerPublic = "public";
 constexpr const char* kViewerPage = "index.html";
 constexpr const char* kThree = "node_modules/three";
 constexpr const char* kThreeModule = "node_modules/three/build/three.module.js";
-
-std::optional<std::string> ReadWholeFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return std::nullopt;
-  return bytes;
-}
 
 // Where the viewer's files are: given, or next to an installed binary, or the source tree's.
 fs::path FindViewerDir(const std::string& given) {
@@ -72,11 +65,11 @@ httplib::Server::HandlerResponse Answer(const httplib::Request& request,
     response.set_content("405 method not allowed\n", "text/plain");
     return httplib::Server::HandlerResponse::Handled;
   }
-  const std::string path = request.path == "/" ? std::string("/viewer/") + kViewerPage
-                                                : request.path;
+  const std::string path =
+      request.path == "/" ? std::string("/viewer/") + kViewerPage : request.path;
   const std::optional<fs::path> file = ResolveServedPath(path, roots);
   std::optional<std::string> bytes;
-  if (file) bytes = ReadWholeFile(*file);
+  if (file) bytes = ReadFileBytes(*file);
   if (!bytes) {
     LogRefused(request, file ? "unreadable" : "not a file of this run or of the viewer");
     response.status = 404;
@@ -102,8 +95,9 @@ int ViewCommand(const ViewOptions& options) {
   }
   for (const char* name : kRunFilesNeeded) {
     if (!fs::is_regular_file(run_dir / name, ec)) {
-      PrintError(fmt::format("{}: no {} (written by `tauwalk run`, not with --no-animation)",
-                             options.dir, name));
+      PrintError(fmt::format(
+          "{}: no {} (written by `tauwalk run`, not with --no-animation or --animate none)",
+          options.dir, name));
       return kExitBadInput;
     }
   }
@@ -135,10 +129,9 @@ int ViewCommand(const ViewOptions& options) {
       [&roots](const httplib::Request& request, httplib::Response& response) {
         return Answer(request, response, roots);
       });
-  const int port = options.port == 0 ? server.bind_to_any_port(options.host)
-                                     : (server.bind_to_port(options.host, options.port)
-                                            ? options.port
-                                            : -1);
+  const int port = options.port == 0
+                       ? server.bind_to_any_port(options.host)
+                       : (server.bind_to_port(options.host, options.port) ? options.port : -1);
   if (port < 0) {
     PrintError(fmt::format("cannot listen on {}:{} (in use, or not an address of this machine)",
                            options.host, options.port));
@@ -150,9 +143,8 @@ int ViewCommand(const ViewOptions& options) {
     sigwait(&stop_signals, &signal);
     server.stop();
   });
-  const std::string host = options.host.find(':') != std::string::npos
-                               ? "[" + options.host + "]"
-                               : options.host;
+  const std::string host =
+      options.host.find(':') != std::string::npos ? "[" + options.host + "]" : options.host;
   fmt::print("tauwalk view: {} at http://{}:{}/ (Ctrl-C to stop)\n", run_dir.string(), host, port);
   std::fflush(stdout);
   const bool served = server.listen_after_bind();

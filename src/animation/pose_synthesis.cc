@@ -287,10 +287,8 @@ class FootTrack {
     double mid = DegToRad(config_.mid_swing_pitch_deg);
     if (step.crossing) {
       mid = 0.0;
-      level_by =
-          std::min(level_by, InverseSwingProgress(step.hold_begin, start));
-      toes_up_from =
-          std::max(toes_up_from, InverseSwingProgress(step.hold_end, start));
+      level_by = std::min(level_by, InverseSwingProgress(step.hold_begin, start));
+      toes_up_from = std::max(toes_up_from, InverseSwingProgress(step.hold_end, start));
     }
     const double toes_up_by = toes_up_from + 0.6 * (1.0 - toes_up_from);
     const double peak_at = 0.35 * level_by;
@@ -403,8 +401,10 @@ double GlancePitch(const sim::ActorRecord& actor, const world::World& world, dou
                    const Vec2& eye, double max_pitch) {
   double pitch = 0.0;
   for (const sim::Crossing& c : actor.crossings) {
-    if (c.lead_step < 0) continue;
-    const double lift = actor.footsteps[static_cast<std::size_t>(c.lead_step)].lift_s;
+    // Crossings number their swings in the whole walk (a bounded history keeps the last only).
+    const int lead = c.lead_step - actor.first_footstep;
+    if (lead < 0 || lead >= static_cast<int>(actor.footsteps.size())) continue;
+    const double lift = actor.footsteps[static_cast<std::size_t>(lead)].lift_s;
     const double begin = lift - kGlanceLeadSteps * actor.body.step_time;
     const double weight = SmoothStep((t - (begin - kGlanceRampS)) / kGlanceRampS) *
                           (1.0 - SmoothStep((t - lift) / kGlanceRampS));

@@ -19,7 +19,6 @@ namespace {
 
 using report::CodePoints;
 using report::Escape;
-using report::Finite;
 using report::Fixed;
 using report::ObstacleName;
 
@@ -68,7 +67,7 @@ struct Box {
   double lo_x = 0.0, lo_z = 0.0, hi_x = 0.0, hi_z = 0.0;
   bool empty = true;
   void Add(const Vec2& p) {
-    if (!Finite(p)) return;
+    if (!IsFinite(p)) return;
     if (empty) {
       lo_x = hi_x = p.x();
       lo_z = hi_z = p.y();
@@ -250,7 +249,7 @@ void AppendObstacles(std::string& out, const world::World& world, const Fates& f
   const auto obstacles = world.obstacles();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const world::Obstacle& o = obstacles[i];
-    if (!Finite(o.center)) continue;
+    if (!IsFinite(o.center)) continue;
     const ObstacleFate fate = FateOf(fates, o, i);
     std::string title = fmt::format("{}: {} m high", Escape(o.name), Fixed(o.height, 2));
     if (fates.stepped[i] > 0) title += fmt::format(", stepped over by {}", fates.stepped[i]);
@@ -328,7 +327,7 @@ void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t in
                      report::ActorColour(index), Escape(actor.name));
   std::string points;
   for (const Vec2& corner : actor.route) {
-    if (!Finite(corner)) continue;
+    if (!IsFinite(corner)) continue;
     points += fmt::format("{}{},{}", points.empty() ? "" : " ", MapX(corner), MapY(corner));
   }
   out += fmt::format("<polyline class=\"route\" points=\"{}\"/>\n", points);
@@ -338,7 +337,7 @@ void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t in
     // a bigger mark would cover the neighbours' steps.
     const double foot = std::clamp(kMinFootPx / f.px_per_m, body_foot, 2.0 * body_foot);
     for (const sim::Footstep& step : actor.footsteps) {
-      if (!Finite(step.to) || !std::isfinite(step.to_yaw)) continue;
+      if (!IsFinite(step.to) || !std::isfinite(step.to_yaw)) continue;
       AppendFoot(out, step, foot);
     }
   } else {
@@ -346,7 +345,7 @@ void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t in
     std::string d;
     std::int64_t x = 0, y = 0;
     auto add = [&](const Vec2& p) {
-      if (!Finite(p)) return;
+      if (!IsFinite(p)) return;
       const std::int64_t nx = MapX(p), ny = MapY(p);
       if (d.empty()) {
         d = fmt::format("M{} {}l", nx, ny);
@@ -363,11 +362,11 @@ void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t in
     if (!d.empty() && d.back() != 'l') out += fmt::format("<path class=\"walked\" d=\"{}\"/>\n", d);
   }
   const Vec2 start = 0.5 * (actor.stance_left + actor.stance_right);
-  if (Finite(start)) {
+  if (IsFinite(start)) {
     out += fmt::format("<circle class=\"start\" cx=\"{}\" cy=\"{}\" r=\"{}\"/>\n", MapX(start),
                        MapY(start), Attr(f.Px(3)));
   }
-  if (Finite(actor.goal)) {
+  if (IsFinite(actor.goal)) {
     const double r = f.Px(5);
     out += fmt::format("<path class=\"goal\" d=\"M{} {}l{} {}m0 {}l{} {}\"/>\n",
                        Attr(static_cast<double>(MapX(actor.goal)) - r),
@@ -397,14 +396,14 @@ void AppendDecisions(std::string& out, const world::World& world, const sim::Run
   std::vector<LabelBox> taken;
   for (std::size_t a = 0; a < labelled; ++a) {
     for (const sim::Footstep& step : run.actors[a].footsteps) {
-      if (!Finite(step.to)) continue;
+      if (!IsFinite(step.to)) continue;
       const double x = static_cast<double>(MapX(step.to)), y = static_cast<double>(MapY(step.to));
       const double r = f.Px(kMinFootPx * 0.5);
       taken.push_back({x - r, y - r, x + r, y + r});
     }
   }
   for (const world::Obstacle& o : world.obstacles()) {
-    if (o.planned || !Finite(o.center)) continue;
+    if (o.planned || !IsFinite(o.center)) continue;
     const double r = std::max(o.BoundingRadius() * kUnitsPerMetre, f.Px(5));
     const double x = static_cast<double>(MapX(o.center)), y = static_cast<double>(MapY(o.center));
     taken.push_back({x - r, y - r, x + r, y + r});
@@ -417,11 +416,11 @@ void AppendDecisions(std::string& out, const world::World& world, const sim::Run
     for (const sim::Decision& d : actor.decisions) {
       // Where the actor was when it decided; without root keys, at the obstacle.
       Vec2 anchor = sim::RootAt(actor, d.t_s).position;
-      if (actor.root.empty() || !Finite(anchor)) {
+      if (actor.root.empty() || !IsFinite(anchor)) {
         if (!d.obstacle.valid() || d.obstacle.index() >= world.obstacles().size()) continue;
         anchor = world.obstacle(d.obstacle).center;
       }
-      if (!Finite(anchor)) continue;
+      if (!IsFinite(anchor)) continue;
       const std::string name = ObstacleName(world, d.obstacle);
       std::string text =
           fmt::format("{}: {}, τ {} s, H/L {}", name,

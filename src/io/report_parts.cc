@@ -6,8 +6,6 @@
 
 namespace tauwalk::io::report {
 
-bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
-
 std::string ObstacleName(const world::World& world, ObstacleId id) {
   if (!id.valid() || id.index() >= world.obstacles().size()) return "?";
   return world.obstacle(id).name;

@@ -31,7 +31,6 @@ using chart::NiceStep;
 using chart::Px;
 using chart::TickDecimals;
 
-bool Finite(const Vec2& p);
 // The obstacle's scene id ("?" for an id the world does not have), not escaped.
 std::string ObstacleName(const world::World& world, ObstacleId id);
 // The actor colours of the map, cycled by index; also the line colours of the charts.

@@ -27,7 +27,7 @@ constexpr double kMarginM = 0.08;
 constexpr int kPathSamples = 48;
 // Margins of the plot in the svg. [px]
 constexpr double kLeftPx = 56.0, kRightPx = 16.0, kBottomPx = 42.0;
-constexpr int kHeaderLines = 3;   // The heading, the lead swing, the trail swing.
+constexpr int kHeaderLines = 3;  // The heading, the lead swing, the trail swing.
 // Another obstacle under the swings is drawn at most this far above the feet's highest point. [m]
 constexpr double kOthersAboveM = 0.3;
 // Where the trail swing's line cuts the footprint differently from the lead's by more than this,
@@ -79,7 +79,7 @@ std::vector<ViewFigures> PairCrossings(const sim::ActorRecord& actor,
 const sim::Footstep* StepAt(const sim::ActorRecord& actor, int index) {
   if (index < 0 || static_cast<std::size_t>(index) >= actor.footsteps.size()) return nullptr;
   const sim::Footstep& s = actor.footsteps[static_cast<std::size_t>(index)];
-  return Finite(s.from) && Finite(s.to) && std::isfinite(s.apex_m) ? &s : nullptr;
+  return IsFinite(s.from) && IsFinite(s.to) && std::isfinite(s.apex_m) ? &s : nullptr;
 }
 
 // The walking direction of a swing: from->to, or its landing heading when it does not move.

@@ -76,7 +76,7 @@ std::vector<Piece> TraceTau(const world::Obstacle& o, const sim::ActorRecord& ac
   for (long long i = 0; i <= n; ++i) {
     const double t = std::min(t0 + static_cast<double>(i) * kSampleS, t1);
     const sim::RootKey root = sim::RootAt(actor, t);
-    if (!Finite(root.position) || !std::isfinite(root.yaw)) continue;
+    if (!IsFinite(root.position) || !std::isfinite(root.yaw)) continue;
     const double d = NearEdgeAhead(o, root.position, YawToDirection(root.yaw), half_width);
     const bool moving = std::isfinite(root.speed) && root.speed > 1e-6;
     if (seen && d <= 0.0) {
@@ -266,8 +266,8 @@ void AppendLegend(std::string& out, const std::vector<std::string>& names,
         "<path d=\"M{} {}h{}\" style=\"stroke:{};stroke-width:2\"/><text x=\"{}\" y=\"{}\">{}{}"
         "</text>\n",
         Px(legend.at[i].x), Px(y + 10.0), Fixed(Legend::kSwatchPx, 0), ActorColour(i),
-        Px(legend.at[i].x + Legend::kSwatchPx + 6.0), Px(y + 14.0),
-        Escape(names[i]), lines[i].pieces.empty() ? " (not ahead in view)" : "");
+        Px(legend.at[i].x + Legend::kSwatchPx + 6.0), Px(y + 14.0), Escape(names[i]),
+        lines[i].pieces.empty() ? " (not ahead in view)" : "");
   }
 }
 

@@ -8,6 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "scene/number_text.h"
+#include "scene/steersuite_placement.h"
+
 namespace tauwalk::scene {
 namespace {
 
@@ -78,24 +81,6 @@ SceneDesc StreetScene() {
 
 namespace {
 
-// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator with the same sequence everywhere.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1), from the top 53 bits.
-  double Unit() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
-  double Uniform(double lo, double hi) { return lo + (hi - lo) * Unit(); }
-
- private:
-  std::uint64_t state_;
-};
-
 // Discs placed so far, hashed on a grid of cells as wide as the largest clearance asked for, to
 // tell quickly whether a new one keeps its distance.
 class Placed {
@@ -122,7 +107,8 @@ class Placed {
 
  private:
   std::pair<int, int> Cell(const Vec2& p) const {
-    return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_))};
+    return {static_cast<int>(std::floor(p.x() / cell_)),
+            static_cast<int>(std::floor(p.y() / cell_))};
   }
   static std::int64_t Key(int x, int z) {
     return (static_cast<std::int64_t>(x) << 32) ^ static_cast<std::uint32_t>(z);
@@ -131,16 +117,9 @@ class Placed {
   std::unordered_map<std::int64_t, std::vector<std::pair<Vec2, double>>> cells_;
 };
 
-constexpr int kTries = 200;              // Places tried for one thing before it is left out.
+constexpr int kTries = 200;  // Places tried for one thing before it is left out.
 constexpr double kBoxHalfDiagonal = 0.7071067811865476;  // Of a 1 m x 1 m box. [m]
-constexpr double kStartSpacing = 1.0;    // Between starts, and from a box's corner. [m]
-
-// The shortest decimal text that reads back as `x` ("141.4", "100").
-std::string ShortestText(double x) {
-  char text[32];
-  const auto [end, ec] = std::to_chars(text, text + sizeof(text), x);
-  return ec == std::errc() ? std::string(text, end) : std::to_string(x);
-}
+constexpr double kStartSpacing = 1.0;  // Between starts, and from a box's corner. [m]
 
 }  // namespace
 
@@ -205,9 +184,10 @@ SceneDesc CrowdGridScene(const CrowdGridSpec& spec) {
   SceneDesc scene;
   scene.name = "grid-" + std::to_string(spec.actors) + "-" + std::to_string(spec.boxes) +
                (spec.low_obstacles > 0 ? "-" + std::to_string(spec.low_obstacles) : "") +
-               (spec.size_m != CrowdGridSpec().size_m ? "-w" + ShortestText(spec.size_m) : "") +
+               (spec.size_m != CrowdGridSpec().size_m ? "-w" + FormatNumber(spec.size_m) : "") +
                "-s" + std::to_string(spec.seed);
-  SplitMix64 rng(spec.seed);
+  // SteerSuite's generator: the same sequence, and the same rounding, on every machine.
+  steersuite::SplitMix64 rng(spec.seed);
   const double half = 0.5 * spec.size_m;
   const auto anywhere = [&](double margin) {
     const double x = rng.Uniform(-half + margin, half - margin);
@@ -249,7 +229,7 @@ SceneDesc CrowdGridScene(const CrowdGridSpec& spec) {
   for (int i = 0; i < spec.actors; ++i) {
     for (int k = 0; k < kTries; ++k) {
       const Vec2 start = anywhere(1.0);
-      const double angle = rng.Uniform(0.0, 2.0 * 3.14159265358979323846);
+      const double angle = rng.Uniform(0.0, 2.0 * kPi);
       const Vec2 goal = start + spec.trip_m * Vec2(std::cos(angle), std::sin(angle));
       if (std::abs(goal.x()) > half - 1.0 || std::abs(goal.y()) > half - 1.0) continue;
       if (!obstacles.Clear(start, kStartSpacing, kLargest) ||

@@ -138,15 +138,22 @@ try {
 
   // The server: files of the run and of the viewer, nothing else.
   check(await get(viewer.port, '/run/trace.json') === 200, 'the run\'s trace.json is served');
-  for (const path of ['/run/../CMakeLists.txt', '/run/%2e%2e/%2e%2e/etc/passwd', '/run/..%2ftrace.json',
-                      '/viewer/../package.json', '/three/../../package-lock.json', '/etc/passwd',
-                      '//etc/passwd', '/run/%2fetc%2fpasswd', '/run/trace.json%00.html']) {
+  const traversals = ['/run/../CMakeLists.txt', '/run/%2e%2e/%2e%2e/etc/passwd',
+                      '/run/..%2ftrace.json', '/viewer/../package.json',
+                      '/three/../../package-lock.json', '/etc/passwd', '//etc/passwd',
+                      '/run/%2fetc%2fpasswd', '/run/trace.json%00.html'];
+  const refusals = () => (viewer.log.stderr.match(/^view: refused GET /gm) || []).length;
+  const refused_before = refusals();
+  for (const path of traversals) {
     check(await get(viewer.port, path) === 404, `${path} is refused with 404`);
   }
   // The log line is written before the answer, but may reach this process after it.
-  const refusals = () => (viewer.log.stderr.match(/^view: refused GET /gm) || []).length;
-  for (let i = 0; i < 40 && refusals() < 9; ++i) await new Promise((r) => setTimeout(r, 50));
-  check(refusals() === 9, `each refusal is logged on the server's stderr (${refusals()} lines)`);
+  const refused = () => refusals() - refused_before;
+  for (let i = 0; i < 40 && refused() < traversals.length; ++i) {
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  check(refused() === traversals.length,
+        `each refusal is logged on the server's stderr (${refused()} lines)`);
 } finally {
   await close();
   const stopped = await stopViewer(viewer);

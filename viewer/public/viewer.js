@@ -278,8 +278,9 @@ async function main() {
 
   const mixer = new THREE.AnimationMixer(gltf.scene);
   for (const clip of gltf.animations) mixer.clipAction(clip).play();
-  const duration = Math.max(0, ...gltf.animations.map((c) => c.duration),
-                            ...trace.actors.map((a) => a.time_s));
+  // Folded, not spread into arguments: a trace of many thousand actors would exceed the limit.
+  const duration = [...gltf.animations.map((c) => c.duration), ...trace.actors.map((a) => a.time_s)]
+      .reduce((most, d) => Math.max(most, d), 0);
 
   const camera = new THREE.PerspectiveCamera(40, 1, 0.05, 2000);
   const controls = new OrbitControls(camera, renderer.domElement);
@@ -346,7 +347,6 @@ async function main() {
   const target = new THREE.Vector3();
   function draw() {
     mixer.setTime(t);
-    gltf.scene.updateMatrixWorld(true);
     if (followed) {
       followed.getWorldPosition(target);
       target.y = Math.min(target.y, 1.2);

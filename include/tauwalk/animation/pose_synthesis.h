@@ -53,6 +53,7 @@ struct PoseConfig {
 //
 // The record, skeleton and world are referenced, not copied, and must outlive the sampler; the
 // config is copied. Sampling changes that cache, so one sampler serves one thread at a time.
+// The record is a whole one (SimConfig::history_steps 0): its first steps set off from the stance.
 class PoseSampler {
  public:
   // `skeleton` must be MakeSkeleton(actor.body); config.fps must be in (0, 1000].
