@@ -37,7 +37,7 @@ namespace {
 struct Simulated {
   scene::SceneDesc scene;
   std::unique_ptr<world::World> world;
-  sim::RunRecord run;
+  record::RunRecord run;
   std::vector<Skeleton> skeletons;  // One per actor.
 };
 
@@ -45,10 +45,10 @@ std::unique_ptr<Simulated> SimulateScene(scene::SceneDesc scene) {
   auto s = std::make_unique<Simulated>();
   s->scene = std::move(scene);
   s->world = std::make_unique<world::World>(s->scene);
-  Result<sim::RunRecord> run = sim::Simulate(s->scene, *s->world);
+  Result<record::RunRecord> run = sim::Simulate(s->scene, *s->world);
   if (!run.ok()) std::abort();
   s->run = std::move(run).value();
-  for (const sim::ActorRecord& a : s->run.actors) s->skeletons.push_back(MakeSkeleton(a.body));
+  for (const record::ActorRecord& a : s->run.actors) s->skeletons.push_back(MakeSkeleton(a.body));
   return s;
 }
 
@@ -74,7 +74,7 @@ const Simulated& Street() {
 struct Record {
   const Simulated* from;
   std::size_t actor;
-  const sim::ActorRecord& record() const { return from->run.actors[actor]; }
+  const record::ActorRecord& record() const { return from->run.actors[actor]; }
   const Skeleton& skeleton() const { return from->skeletons[actor]; }
   const world::World& world() const { return *from->world; }
 };
@@ -83,7 +83,7 @@ Record RecordOf(std::int64_t which) {
   if (which == 0) return {&Street(), 0};
   const Simulated& crowd = Crowd();
   const auto most = std::max_element(crowd.run.actors.begin(), crowd.run.actors.end(),
-                                     [](const sim::ActorRecord& a, const sim::ActorRecord& b) {
+                                     [](const record::ActorRecord& a, const record::ActorRecord& b) {
                                        return a.crossings.size() < b.crossings.size();
                                      });
   return {&crowd, static_cast<std::size_t>(most - crowd.run.actors.begin())};

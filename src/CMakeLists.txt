@@ -1,5 +1,5 @@
 # One library per module, in dependency order. Each module's sources are listed in its own folder.
-foreach(module core scene world navigation body animation perception affordance steering gait sim eval io)
+foreach(module core scene world navigation body record perception affordance steering gait animation sim eval io)
   add_subdirectory(${module})
 endforeach()
 
@@ -7,6 +7,6 @@ endforeach()
 add_library(tauwalk INTERFACE)
 add_library(tauwalk::tauwalk ALIAS tauwalk)
 target_link_libraries(tauwalk INTERFACE tauwalk::core tauwalk::scene tauwalk::world
-                                        tauwalk::navigation tauwalk::body tauwalk::animation
+                                        tauwalk::navigation tauwalk::body tauwalk::record tauwalk::animation
                                         tauwalk::perception tauwalk::affordance tauwalk::steering
                                         tauwalk::gait tauwalk::sim tauwalk::eval tauwalk::io)

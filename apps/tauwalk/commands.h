@@ -118,7 +118,4 @@ inline constexpr const char* kSteerSuiteLargeCases[] = {
 // place at the end; a path that cannot be written is bad input, found before anything runs).
 int BenchCommand(const BenchOptions& options);
 
-// The names SceneCommand accepts.
-std::vector<std::string> BuiltinSceneNames();
-
 }  // namespace tauwalk::cli

@@ -107,9 +107,10 @@ int Main(int argc, char** argv) {
   std::string scene_name;
   CLI::App* scene =
       app.add_subcommand("scene", "Print a built-in scene as tauwalk.scene/1 JSON, to start from");
-  scene->add_option("name", scene_name, "Built-in scene")
-      ->required()
-      ->check(CLI::IsMember(BuiltinSceneNames()));
+  scene->add_option("name", scene_name,
+                    "Built-in scene: street, or a crowd grid " +
+                        std::string(scene::kCrowdGridGrammar))
+      ->required();
 
   RealismOptions realism_options;
   CLI::App* realism = app.add_subcommand(

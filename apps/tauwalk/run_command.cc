@@ -70,7 +70,7 @@ std::string FormatSteerBenchLine(const eval::SteerBenchScores& scores) {
 
 // "posed: 12 of 20 actors (0,3,10-19), 2400 frames at 60 fps" — which actors have a BVH, a place in
 // scene.glb and posed figures.
-std::string FormatPosedLine(const sim::RunRecord& run, const std::vector<bool>& posed,
+std::string FormatPosedLine(const record::RunRecord& run, const std::vector<bool>& posed,
                             std::size_t frames, double fps) {
   const std::size_t n = run.actors.size();
   const std::size_t count = static_cast<std::size_t>(std::count(posed.begin(), posed.end(), true));
@@ -126,7 +126,7 @@ int RunCommand(const RunOptions& options) {
                       fmt::format("actors done · {:.1f} s simulated", p.t_s));
     };
   }
-  const Result<sim::RunRecord> run =
+  const Result<record::RunRecord> run =
       sim::Simulate(scene.value(), world, options.config, on_progress);
   if (!run.ok()) {
     // Simulate fails only on a configuration or body it cannot simulate: bad input.
@@ -153,7 +153,7 @@ int RunCommand(const RunOptions& options) {
   std::size_t frames = 0;
   for (std::size_t i = 0; i < run->actors.size(); ++i) {
     if (!posed.value()[i]) continue;
-    const sim::ActorRecord& actor = run->actors[i];
+    const record::ActorRecord& actor = run->actors[i];
     progress.Update("animating", static_cast<int>(animated.size()), static_cast<int>(posed_count),
                     fmt::format("actors posed · {} frames", frames));
     io::GltfActor a;

@@ -1,5 +1,7 @@
 #include <fmt/core.h>
 
+#include <optional>
+
 #include "commands.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
@@ -8,14 +10,19 @@
 
 namespace tauwalk::cli {
 
-std::vector<std::string> BuiltinSceneNames() { return {"street"}; }
-
 int SceneCommand(const std::string& name) {
-  if (name != "street") {
-    PrintError(fmt::format("no built-in scene '{}' (try: street)", name));
+  scene::SceneDesc built;
+  if (name == "street") {
+    built = scene::StreetScene();
+  } else if (const std::optional<scene::CrowdGridSpec> grid = scene::ParseCrowdGridName(name)) {
+    // The crowd grids of `tauwalk bench`, as files to run, edit or compare.
+    built = scene::CrowdGridScene(*grid);
+  } else {
+    PrintError(fmt::format("no built-in scene '{}' (try: street, or {})", name,
+                           scene::kCrowdGridGrammar));
     return kExitBadInput;
   }
-  std::string json = scene::SceneToJson(scene::StreetScene());
+  std::string json = scene::SceneToJson(built);
   if (json.empty() || json.back() != '\n') json += '\n';
   fmt::print("{}", json);
   return kExitOk;

@@ -16,10 +16,10 @@ std::string ObstacleName(const world::World& world, ObstacleId id) {
 }
 
 // "can, hose": the obstacles decided on with `action`, each once, in the order first decided.
-std::string DecidedNames(const world::World& world, const sim::ActorRecord& actor,
-                         sim::Action action) {
+std::string DecidedNames(const world::World& world, const record::ActorRecord& actor,
+                         record::Action action) {
   std::vector<std::string> names;
-  for (const sim::Decision& decision : actor.decisions) {
+  for (const record::Decision& decision : actor.decisions) {
     if (decision.action != action) continue;
     std::string name = ObstacleName(world, decision.obstacle);
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
@@ -36,8 +36,8 @@ const eval::ActorMetrics* FindMetrics(const eval::RunMetrics& metrics, const std
   return nullptr;
 }
 
-void AppendDecisions(const world::World& world, const sim::ActorRecord& actor, int count,
-                     sim::Action action, const char* label, std::string& out) {
+void AppendDecisions(const world::World& world, const record::ActorRecord& actor, int count,
+                     record::Action action, const char* label, std::string& out) {
   const std::string names = DecidedNames(world, actor, action);
   out += fmt::format("  {}: {}{}\n", label, count, names.empty() ? "" : " (" + names + ")");
 }
@@ -67,13 +67,13 @@ void AppendContacts(const eval::ActorMetrics& measured, std::string& out) {
   }
 }
 
-void AppendActor(const world::World& world, const sim::ActorRecord& actor,
+void AppendActor(const world::World& world, const record::ActorRecord& actor,
                  const eval::ActorMetrics* measured, std::string& out) {
   if (actor.reached_goal) {
     out += fmt::format("{}: reached its goal at {:.2f} s\n", actor.name, actor.time_s);
   } else {
     out += fmt::format("{}: did not reach its goal ({}), stopped at {:.2f} s", actor.name,
-                       sim::EndReasonName(actor.end_reason), actor.time_s);
+                       record::EndReasonName(actor.end_reason), actor.time_s);
     out += measured != nullptr ? fmt::format(", {:.2f} m short", measured->goal_distance_m)
                                : std::string();
     out += actor.end_detail.empty() ? std::string("\n") : ": " + actor.end_detail + "\n";
@@ -86,8 +86,8 @@ void AppendActor(const world::World& world, const sim::ActorRecord& actor,
   out += fmt::format(
       "  {} steps, {:.2f} m at {:.2f} m/s, cadence {:.1f} steps/min, step {:.2f} m\n", gait.steps,
       gait.distance_m, gait.speed_mps, gait.cadence_steps_per_min, gait.step_length_median_m);
-  AppendDecisions(world, actor, measured->step_overs, sim::Action::kStepOver, "step-overs", out);
-  AppendDecisions(world, actor, measured->walk_arounds, sim::Action::kWalkAround, "walk-arounds",
+  AppendDecisions(world, actor, measured->step_overs, record::Action::kStepOver, "step-overs", out);
+  AppendDecisions(world, actor, measured->walk_arounds, record::Action::kWalkAround, "walk-arounds",
                   out);
   AppendCrossings(*measured, out);
   AppendContacts(*measured, out);
@@ -96,9 +96,9 @@ void AppendActor(const world::World& world, const sim::ActorRecord& actor,
 }  // namespace
 
 std::string FormatRunSummary(const scene::SceneDesc& scene, const world::World& world,
-                             const sim::RunRecord& run, const eval::RunMetrics& metrics) {
+                             const record::RunRecord& run, const eval::RunMetrics& metrics) {
   std::string out = fmt::format("scene {} ({})\n", scene.name, DescribeCounts(scene));
-  for (const sim::ActorRecord& actor : run.actors) {
+  for (const record::ActorRecord& actor : run.actors) {
     AppendActor(world, actor, FindMetrics(metrics, actor.name), out);
   }
   out += fmt::format("{} of {} reached their goal; {} step-overs, {} walk-arounds, {} contacts\n",

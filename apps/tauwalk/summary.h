@@ -8,7 +8,7 @@
 
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::cli {
@@ -16,7 +16,7 @@ namespace tauwalk::cli {
 // Several lines, each ending in a newline. Figures are the measured ones (metrics), decisions come
 // from the record.
 std::string FormatRunSummary(const scene::SceneDesc& scene, const world::World& world,
-                             const sim::RunRecord& run, const eval::RunMetrics& metrics);
+                             const record::RunRecord& run, const eval::RunMetrics& metrics);
 
 // "files:" and one full path per line.
 std::string FormatWrittenFiles(const std::vector<std::string>& paths);

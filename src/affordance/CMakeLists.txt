@@ -1,3 +1,3 @@
 tauwalk_module(affordance
   SOURCES affordance.cc
-  DEPENDS tauwalk::core tauwalk::body tauwalk::perception tauwalk::gait)
+  DEPENDS tauwalk::core tauwalk::body tauwalk::perception tauwalk::record)

@@ -1,3 +1,3 @@
 tauwalk_module(animation
   SOURCES skeleton.cc forward_kinematics.cc pose_synthesis.cc
-  DEPENDS tauwalk::core tauwalk::body tauwalk::world tauwalk::sim tauwalk::gait Eigen3::Eigen)
+  DEPENDS tauwalk::core tauwalk::body tauwalk::world tauwalk::record tauwalk::gait Eigen3::Eigen)

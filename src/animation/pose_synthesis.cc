@@ -166,15 +166,15 @@ struct Stance {
 
 class FootTrack {
  public:
-  FootTrack(const sim::ActorRecord& actor, sim::Foot foot, const FootModel& model,
+  FootTrack(const record::ActorRecord& actor, record::Foot foot, const FootModel& model,
             const PoseConfig& config)
       : actor_(actor), model_(model), config_(config) {
     Stance first;
-    first.centre = foot == sim::Foot::kLeft ? actor.stance_left : actor.stance_right;
+    first.centre = foot == record::Foot::kLeft ? actor.stance_left : actor.stance_right;
     first.yaw = actor.stance_yaw;
     stances_.push_back(first);
     for (std::size_t i = 0; i < actor.footsteps.size(); ++i) {
-      const sim::Footstep& s = actor.footsteps[i];
+      const record::Footstep& s = actor.footsteps[i];
       if (s.foot != foot) continue;
       stances_.back().to_s = s.lift_s;
       swings_.push_back(i);
@@ -265,7 +265,7 @@ class FootTrack {
   }
 
   FootPose SwingAt(std::size_t swing, double t) const {
-    const sim::Footstep& step = actor_.footsteps[swings_[swing]];
+    const record::Footstep& step = actor_.footsteps[swings_[swing]];
     const Stance& before = stances_[swing];
     const Stance& after = stances_[swing + 1];
     const double duration = std::max(step.land_s - step.lift_s, 1e-6);
@@ -320,7 +320,7 @@ class FootTrack {
     return PlaceFoot(model_, centre, yaw, pitch, toe_bend, gait::SoleHeightAt(step, s));
   }
 
-  const sim::ActorRecord& actor_;
+  const record::ActorRecord& actor_;
   const FootModel& model_;
   const PoseConfig& config_;
   std::vector<Stance> stances_;
@@ -339,11 +339,11 @@ struct SupportPhase {
 
 class SupportTrack {
  public:
-  explicit SupportTrack(const sim::ActorRecord& actor) {
+  explicit SupportTrack(const record::ActorRecord& actor) {
     if (actor.footsteps.empty()) return;
     // The stance foot before the first landing is the one that did not step first.
-    landings_.push_back({actor.footsteps.front().lift_s, sim::Other(actor.footsteps.front().foot)});
-    for (const sim::Footstep& s : actor.footsteps) landings_.push_back({s.land_s, s.foot});
+    landings_.push_back({actor.footsteps.front().lift_s, record::Other(actor.footsteps.front().foot)});
+    for (const record::Footstep& s : actor.footsteps) landings_.push_back({s.land_s, s.foot});
     first_land_ = actor.footsteps.front().land_s;
     last_land_ = actor.footsteps.back().land_s;
     second_last_land_ = actor.footsteps.size() >= 2
@@ -357,7 +357,7 @@ class SupportTrack {
     if (t <= landings_.front().t || t >= last_land_) {
       const bool start = t <= landings_.front().t;
       const Landing& l = start ? landings_.front() : landings_.back();
-      p.side = l.foot == sim::Foot::kLeft ? 1.0 : -1.0;
+      p.side = l.foot == record::Foot::kLeft ? 1.0 : -1.0;
       return p;
     }
     const auto next = std::upper_bound(landings_.begin(), landings_.end(), t,
@@ -365,7 +365,7 @@ class SupportTrack {
     const Landing& a = *(next - 1);
     const Landing& b = *next;
     p.u = Clamp01((t - a.t) / std::max(b.t - a.t, 1e-6));
-    p.side = a.foot == sim::Foot::kLeft ? 1.0 : -1.0;
+    p.side = a.foot == record::Foot::kLeft ? 1.0 : -1.0;
     p.envelope = SmoothStep((t - landings_.front().t) / (first_land_ - landings_.front().t)) *
                  (1.0 - SmoothStep((t - second_last_land_) / (last_land_ - second_last_land_)));
     // The leg that has just landed is forward; by the next landing it is back.
@@ -376,7 +376,7 @@ class SupportTrack {
  private:
   struct Landing {
     double t;
-    sim::Foot foot;
+    record::Foot foot;
   };
   std::vector<Landing> landings_;
   double first_land_ = 0.0;
@@ -397,10 +397,10 @@ Chain ChainOf(const Skeleton& s, const char* side) {
 
 // Head pitch (down) for looking at obstacles about to be crossed: from two steps before the lead
 // swing until it lifts. [rad]
-double GlancePitch(const sim::ActorRecord& actor, const world::World& world, double t,
+double GlancePitch(const record::ActorRecord& actor, const world::World& world, double t,
                    const Vec2& eye, double max_pitch) {
   double pitch = 0.0;
-  for (const sim::Crossing& c : actor.crossings) {
+  for (const record::Crossing& c : actor.crossings) {
     // Crossings number their swings in the whole walk (a bounded history keeps the last only).
     const int lead = c.lead_step - actor.first_footstep;
     if (lead < 0 || lead >= static_cast<int>(actor.footsteps.size())) continue;
@@ -486,7 +486,7 @@ struct PoseSampler::Impl {
     SupportPhase phase;
   };
 
-  Impl(const sim::ActorRecord& actor_in, const Skeleton& skeleton_in, const world::World& world_in,
+  Impl(const record::ActorRecord& actor_in, const Skeleton& skeleton_in, const world::World& world_in,
        const PoseConfig& config_in)
       : actor(actor_in),
         skeleton(skeleton_in),
@@ -495,8 +495,8 @@ struct PoseSampler::Impl {
         joints(FindJoints(skeleton_in)),
         left_model(MakeFootModel(skeleton_in, actor_in.body, joints.left.toe)),
         right_model(MakeFootModel(skeleton_in, actor_in.body, joints.right.toe)),
-        left_track(actor_in, sim::Foot::kLeft, left_model, config),
-        right_track(actor_in, sim::Foot::kRight, right_model, config),
+        left_track(actor_in, record::Foot::kLeft, left_model, config),
+        right_track(actor_in, record::Foot::kRight, right_model, config),
         support(actor_in) {
     TAUWALK_ASSERT(std::isfinite(config.fps) && config.fps > 0.0 && config.fps <= 1000.0);
     const body::Body& body = actor.body;
@@ -525,7 +525,7 @@ struct PoseSampler::Impl {
     const double t = position / config.fps;
     f.feet[0] = left_track.At(t);
     f.feet[1] = right_track.At(t);
-    const sim::RootKey root = sim::RootAt(actor, t);
+    const record::RootKey root = record::RootAt(actor, t);
     f.phase = support.At(t);
     f.heading = root.yaw;
     const Vec2 left_of = LeftOf(YawToDirection(root.yaw));
@@ -713,7 +713,7 @@ struct PoseSampler::Impl {
     }
   }
 
-  const sim::ActorRecord& actor;
+  const record::ActorRecord& actor;
   const Skeleton& skeleton;
   const world::World& world;
   const PoseConfig config;
@@ -740,7 +740,7 @@ struct PoseSampler::Impl {
   FrameState between;  // The support state of the last sample between frames.
 };
 
-PoseSampler::PoseSampler(const sim::ActorRecord& actor, const Skeleton& skeleton,
+PoseSampler::PoseSampler(const record::ActorRecord& actor, const Skeleton& skeleton,
                          const world::World& world, const PoseConfig& config)
     : impl_(std::make_unique<Impl>(actor, skeleton, world, config)) {}
 PoseSampler::PoseSampler(PoseSampler&&) noexcept = default;
@@ -762,7 +762,7 @@ void PoseSampler::SampleAt(double t_s, Pose* out) {
                 out);
 }
 
-Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
+Clip SynthesizeClip(const record::ActorRecord& actor, const Skeleton& skeleton,
                     const world::World& world, const PoseConfig& config) {
   PoseSampler sampler(actor, skeleton, world, config);
   Clip clip;

@@ -1,4 +1,4 @@
 tauwalk_module(eval
   SOURCES metrics.cc animation_metrics.cc steerbench.cc
-  DEPENDS tauwalk::core tauwalk::scene tauwalk::world tauwalk::sim tauwalk::gait tauwalk::animation
+  DEPENDS tauwalk::core tauwalk::scene tauwalk::world tauwalk::record tauwalk::gait tauwalk::animation
           tauwalk::affordance)

@@ -15,8 +15,8 @@ namespace {
 
 using animation::Clip;
 using animation::Skeleton;
-using sim::ActorRecord;
-using sim::Footstep;
+using record::ActorRecord;
+using record::Footstep;
 
 constexpr double kRadToDeg = 180.0 / kPi;
 // Steps left out at each end of a walk, as in eval/metrics.cc: the start accelerates from standing
@@ -350,7 +350,7 @@ void MeasureCrossings(const Posed& posed, const std::array<LegTrack, 2>& legs,
                       const ActorRecord& actor, const world::World& world, double fps,
                       AnimationMetrics& m) {
   std::vector<double> lead, trail;
-  for (const sim::Crossing& c : actor.crossings) {
+  for (const record::Crossing& c : actor.crossings) {
     if (!c.obstacle.valid() || c.obstacle.index() >= world.obstacles().size()) continue;
     const world::Obstacle& o = world.obstacle(c.obstacle);
     PosedCrossing posed_crossing;
@@ -422,8 +422,8 @@ AnimationMetrics MeasureAnimation(const Skeleton& skeleton, const Clip& clip,
   const Posed posed = PoseAll(skeleton, clip);
   const std::array<LegTrack, 2> legs = {TrackLeg(skeleton, posed, "Left"),
                                         TrackLeg(skeleton, posed, "Right")};
-  static_assert(static_cast<int>(sim::Foot::kLeft) == 0 &&
-                static_cast<int>(sim::Foot::kRight) == 1);
+  static_assert(static_cast<int>(record::Foot::kLeft) == 0 &&
+                static_cast<int>(record::Foot::kRight) == 1);
   if (legs[0].leg.ok() && legs[1].leg.ok()) {
     double lowest = std::numeric_limits<double>::infinity();
     for (const LegTrack& track : legs) {

@@ -15,8 +15,8 @@
 namespace tauwalk::eval {
 namespace {
 
-using sim::ActorRecord;
-using sim::Footstep;
+using record::ActorRecord;
+using record::Footstep;
 
 // Steps left out of the step length and width figures at each end of a walk: the start accelerates
 // from standing and the stop brings the feet together, so neither is a steady step.
@@ -78,7 +78,7 @@ Vec2 FinalRootPosition(const ActorRecord& actor) {
 // ---------------------------------------------------------------- gait
 
 // Between keys the root moves at key.speed (RootKey), so the path length is speed x duration.
-double RootPathLength(const std::vector<sim::RootKey>& root) {
+double RootPathLength(const std::vector<record::RootKey>& root) {
   double length = 0.0;
   for (std::size_t k = 0; k + 1 < root.size(); ++k) {
     length += root[k].speed * std::max(root[k + 1].t - root[k].t, 0.0);
@@ -295,9 +295,9 @@ std::vector<Plant> Plants(const ActorRecord& actor, const std::vector<int>& orde
   plants.reserve(steps.size() + 2);
   const double start = StartTime(actor);
   plants.push_back(
-      {actor.stance_left, actor.stance_yaw, start, next_lift[static_cast<int>(sim::Foot::kLeft)]});
+      {actor.stance_left, actor.stance_yaw, start, next_lift[static_cast<int>(record::Foot::kLeft)]});
   plants.push_back({actor.stance_right, actor.stance_yaw, start,
-                    next_lift[static_cast<int>(sim::Foot::kRight)]});
+                    next_lift[static_cast<int>(record::Foot::kRight)]});
   for (int i : order) {
     plants.push_back({steps[i].to, steps[i].to_yaw, steps[i].land_s, plant_end[i]});
   }
@@ -323,26 +323,26 @@ void FindFootContacts(const world::World& world, const ActorRecord& actor,
 
 // The root at kRootSampleRateHz over its recorded span, both ends included; none without a root
 // path.
-std::vector<sim::RootKey> SampleRoot(const ActorRecord& actor) {
+std::vector<record::RootKey> SampleRoot(const ActorRecord& actor) {
   if (actor.root.empty()) return {};
   const double start = actor.root.front().t;
   const double end = actor.root.back().t;
   const double span = std::max(end - start, 0.0);
   const auto count = static_cast<std::size_t>(std::ceil(span * kRootSampleRateHz - 1e-9));
-  std::vector<sim::RootKey> samples;
+  std::vector<record::RootKey> samples;
   samples.reserve(count + 1);
   for (std::size_t i = 0; i <= count; ++i) {
     const double t = std::min(start + static_cast<double>(i) / kRootSampleRateHz, end);
-    samples.push_back(sim::RootAt(actor, t));
+    samples.push_back(record::RootAt(actor, t));
   }
   return samples;
 }
 
 void FindBodyContacts(const world::World& world, const ActorRecord& actor,
-                      const std::vector<sim::RootKey>& samples, std::vector<ObstacleId>& candidates,
+                      const std::vector<record::RootKey>& samples, std::vector<ObstacleId>& candidates,
                       std::vector<ContactEvent>& events) {
   const double half_width = actor.body.half_width();
-  for (const sim::RootKey& sample : samples) {
+  for (const record::RootKey& sample : samples) {
     world.QueryDisc(sample.position, half_width, candidates);
     for (ObstacleId id : candidates) {
       const world::Obstacle& o = world.obstacle(id);
@@ -465,10 +465,10 @@ double NormalSwingMinClearance(const ActorRecord& actor) {
 }
 
 double WalkAroundMinSideClearance(const world::World& world, const ActorRecord& actor,
-                                  const std::vector<sim::RootKey>& samples) {
+                                  const std::vector<record::RootKey>& samples) {
   std::vector<std::uint32_t> walked_around;
-  for (const sim::Decision& d : actor.decisions) {
-    if (d.action == sim::Action::kWalkAround && IsKnownObstacle(world, d.obstacle)) {
+  for (const record::Decision& d : actor.decisions) {
+    if (d.action == record::Action::kWalkAround && IsKnownObstacle(world, d.obstacle)) {
       walked_around.push_back(d.obstacle.index());
     }
   }
@@ -477,7 +477,7 @@ double WalkAroundMinSideClearance(const world::World& world, const ActorRecord& 
   std::optional<double> lowest;
   for (std::uint32_t index : walked_around) {
     const world::Obstacle& o = world.obstacle(ObstacleId(index));
-    for (const sim::RootKey& sample : samples) {
+    for (const record::RootKey& sample : samples) {
       const double side = world::DistanceTo(o, sample.position) - actor.body.half_width();
       lowest = std::min(lowest.value_or(side), side);
     }
@@ -509,11 +509,11 @@ ActorMetrics EvaluateActor(const world::World& world, const ActorRecord& actor) 
   m.reached_goal = actor.reached_goal;
   m.time_s = actor.time_s;
   const std::vector<int> order = LandingOrder(actor.footsteps);
-  const std::vector<sim::RootKey> samples = SampleRoot(actor);
+  const std::vector<record::RootKey> samples = SampleRoot(actor);
   m.goal_distance_m = (FinalRootPosition(actor) - actor.goal).norm();
   m.gait = MeasureGait(actor, order);
-  for (const sim::Decision& d : actor.decisions) {
-    if (d.action == sim::Action::kStepOver) {
+  for (const record::Decision& d : actor.decisions) {
+    if (d.action == record::Action::kStepOver) {
       ++m.step_overs;
     } else {
       ++m.walk_arounds;
@@ -565,7 +565,7 @@ Summary Summarize(const std::vector<double>& values) {
   return s;
 }
 
-RunMetrics Evaluate(const world::World& world, const sim::RunRecord& run) {
+RunMetrics Evaluate(const world::World& world, const record::RunRecord& run) {
   RunMetrics metrics;
   std::vector<CrossingFigures> all_crossings;
   for (const ActorRecord& actor : run.actors) {

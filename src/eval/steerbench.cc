@@ -13,7 +13,7 @@
 namespace tauwalk::eval {
 namespace {
 
-using sim::ActorRecord;
+using record::ActorRecord;
 
 // Slack when counting frames, so that a walk lasting a whole number of frames (up to rounding) does
 // not get a last frame of a few nanoseconds, whose velocity would be all rounding error. [frames]
@@ -81,14 +81,14 @@ Track MakeTrack(const ActorRecord& actor) {
     // is the end itself (a shorter frame when the span is not a whole number of frames).
     const double time =
         k == frames ? track.end : track.start + static_cast<double>(k) / kSteerBenchSampleRateHz;
-    const sim::RootKey root = sim::RootAt(actor, time);
+    const record::RootKey root = record::RootAt(actor, time);
     track.t.push_back(time);
     track.position.push_back(root.position);
     track.yaw.push_back(root.yaw);
   }
   // Between two samples the root is at most half a frame of its fastest speed from one of them.
   double max_speed = 0.0;
-  for (const sim::RootKey& key : actor.root) max_speed = std::max(max_speed, std::abs(key.speed));
+  for (const record::RootKey& key : actor.root) max_speed = std::max(max_speed, std::abs(key.speed));
   const double grow = track.radius + max_speed / kSteerBenchSampleRateHz;
   track.lo = track.position.front();
   track.hi = track.position.front();
@@ -208,7 +208,7 @@ int FindObstacleCollisions(const world::World& world, const ActorRecord& actor, 
 }
 
 // (b) Other actors, at the same instant, while they are in the run.
-int FindActorCollisions(const sim::RunRecord& run, const std::vector<Track>& tracks,
+int FindActorCollisions(const record::RunRecord& run, const std::vector<Track>& tracks,
                         std::size_t self, std::vector<CollisionEvent>& events) {
   const Track& track = tracks[self];
   if (track.t.empty()) return 0;
@@ -239,7 +239,7 @@ int FindActorCollisions(const sim::RunRecord& run, const std::vector<Track>& tra
     for (std::uint32_t j : near) {
       const Track& other = tracks[j];
       if (!other.Present(t)) continue;
-      const Vec2 there = sim::RootAt(run.actors[j], t).position;
+      const Vec2 there = record::RootAt(run.actors[j], t).position;
       const double depth = track.radius + other.radius - (track.position[k] - there).norm();
       if (depth > kSteerBenchCollisionEpsilonM) {
         Touch(SteerBenchCollisionKind::kActor, j, t, depth, open, next, events);
@@ -251,7 +251,7 @@ int FindActorCollisions(const sim::RunRecord& run, const std::vector<Track>& tra
 }
 
 std::vector<SteerBenchCollision> NameEvents(std::vector<CollisionEvent> events,
-                                            const world::World& world, const sim::RunRecord& run) {
+                                            const world::World& world, const record::RunRecord& run) {
   std::sort(events.begin(), events.end(), [](const CollisionEvent& a, const CollisionEvent& b) {
     return std::make_tuple(a.t_s, static_cast<int>(a.kind), a.object) <
            std::make_tuple(b.t_s, static_cast<int>(b.kind), b.object);
@@ -358,7 +358,7 @@ double Composite02(double collisions, double time_s, double kinetic_energy_sum,
          kComposite02AccelerationWeight * acceleration_sum;
 }
 
-SteerBenchScores ScoreSteerBench(const world::World& world, const sim::RunRecord& run,
+SteerBenchScores ScoreSteerBench(const world::World& world, const record::RunRecord& run,
                                  std::span<const SteerBenchRoute> routes,
                                  const SteerBenchConfig& config) {
   TAUWALK_ASSERT(std::isfinite(config.max_height_over_leg) && config.max_height_over_leg > 0.0 &&

@@ -1,3 +1,3 @@
 tauwalk_module(gait
   SOURCES swing.cc footstep_planner.cc
-  DEPENDS tauwalk::core tauwalk::body tauwalk::world)
+  DEPENDS tauwalk::core tauwalk::body tauwalk::world tauwalk::record)

@@ -273,4 +273,10 @@ CrossingPlan PlanBestCrossing(const PlannerContext& context, const Hurdle& hurdl
   return best;
 }
 
+double MaxCrossingDepthInSteps(const body::Body& body, const GaitConfig& config) {
+  const double beyond_middle = (1.0 - config.lead_fraction) * 2.0 * config.max_step_ratio;
+  const double foot = (body.heel_behind_centre + config.edge_margin_m) / body.step_length;
+  return std::max(0.0, 2.0 * (beyond_middle - foot));
+}
+
 }  // namespace tauwalk::gait

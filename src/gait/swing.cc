@@ -9,7 +9,7 @@ namespace tauwalk::gait {
 
 // The sole rises and falls along SmoothStep: it leaves and meets the ground tangentially and enters
 // the hold without a kink.
-double SoleHeightAt(const sim::Footstep& step, double s) {
+double SoleHeightAt(const record::Footstep& step, double s) {
   if (s <= 0.0 || s >= 1.0) return 0.0;
   const double begin = std::clamp(step.hold_begin, 1e-3, 1.0 - 1e-3);
   const double end = std::clamp(step.hold_end, begin, 1.0 - 1e-3);
@@ -32,7 +32,7 @@ std::optional<double> CrossingFraction(const world::Obstacle& obstacle, const Ve
 }
 
 std::optional<world::Interval> FootOverInterval(const world::Obstacle& obstacle,
-                                                const sim::Footstep& step, const body::Body& body) {
+                                                const record::Footstep& step, const body::Body& body) {
   const Vec2 d = step.to - step.from;
   const double length = d.norm();
   if (length < 1e-9) return std::nullopt;
@@ -48,7 +48,7 @@ std::optional<world::Interval> FootOverInterval(const world::Obstacle& obstacle,
   return world::Interval{lo / length, hi / length};
 }
 
-std::optional<double> SwingClearance(const world::Obstacle& obstacle, const sim::Footstep& step,
+std::optional<double> SwingClearance(const world::Obstacle& obstacle, const record::Footstep& step,
                                      const body::Body& body) {
   const std::optional<world::Interval> over = FootOverInterval(obstacle, step, body);
   if (!over) return std::nullopt;

@@ -81,13 +81,13 @@ struct Box {
   }
 };
 
-void AddActors(Box& box, const sim::RunRecord& run) {
-  for (const sim::ActorRecord& actor : run.actors) {
+void AddActors(Box& box, const record::RunRecord& run) {
+  for (const record::ActorRecord& actor : run.actors) {
     box.Add(actor.goal);
     box.Add(actor.stance_left);
     box.Add(actor.stance_right);
     for (const Vec2& corner : actor.route) box.Add(corner);
-    for (const sim::Footstep& step : actor.footsteps) {
+    for (const record::Footstep& step : actor.footsteps) {
       box.Add(step.from);
       box.Add(step.to);
     }
@@ -104,7 +104,7 @@ void AddObstacle(Box& box, const world::Obstacle& o) {
 // met on the way, with kContextM around it for the planned ones (buildings, walls), which are cut
 // at its edge. A SteerSuite hallway is two 80 m blocks either side of a 15 m corridor: fitting the
 // blocks would shrink the corridor to a line. With nothing met on the way, every obstacle.
-Box MapBounds(const world::World& world, const sim::RunRecord& run) {
+Box MapBounds(const world::World& world, const record::RunRecord& run) {
   constexpr double kContextM = 5.0;
   Box activity, full;
   AddActors(activity, run);
@@ -135,16 +135,16 @@ struct Fates {
   std::vector<int> walked;
 };
 
-Fates ObstacleFates(const world::World& world, const sim::RunRecord& run,
+Fates ObstacleFates(const world::World& world, const record::RunRecord& run,
                     const eval::RunMetrics& metrics) {
   const std::size_t n = world.obstacles().size();
   Fates fates{std::vector<int>(n, 0), std::vector<int>(n, 0)};
   std::vector<int> last(n, -1);  // Per obstacle, for the current actor: 0 step, 1 around.
-  for (const sim::ActorRecord& actor : run.actors) {
+  for (const record::ActorRecord& actor : run.actors) {
     std::fill(last.begin(), last.end(), -1);
-    for (const sim::Decision& d : actor.decisions) {
+    for (const record::Decision& d : actor.decisions) {
       if (!d.obstacle.valid() || d.obstacle.index() >= n) continue;
-      last[d.obstacle.index()] = d.action == sim::Action::kStepOver ? 0 : 1;
+      last[d.obstacle.index()] = d.action == record::Action::kStepOver ? 0 : 1;
     }
     for (const eval::ActorMetrics& m : metrics.actors) {
       if (m.id != actor.name) continue;
@@ -297,7 +297,7 @@ void AppendStep(std::string& d, std::int64_t dx, std::int64_t dy, bool first) {
 // A foot-shaped mark: a pentagon from the heel to the toe tip, widest at the ball, its centre at
 // the footstep's `to` (heel 0.475 F behind, toe 0.525 F ahead: docs/conventions.md). Relative
 // path steps in whole centimetres keep a crowd's footprints small.
-void AppendFoot(std::string& out, const sim::Footstep& step, double foot_length) {
+void AppendFoot(std::string& out, const record::Footstep& step, double foot_length) {
   const Vec2 forward = YawToDirection(step.to_yaw);
   const Vec2 left = LeftOf(forward);
   const double w = kFootWidthOverLength * foot_length;
@@ -316,12 +316,12 @@ void AppendFoot(std::string& out, const sim::Footstep& step, double foot_length)
     y = ny;
   }
   out += fmt::format("<path class=\"{}\" d=\"{}z\"/>\n",
-                     step.foot == sim::Foot::kLeft ? "fl" : "fr", d);
+                     step.foot == record::Foot::kLeft ? "fl" : "fr", d);
 }
 
 // Draws an actor: its route, then either a mark per footstep (`footprints`) or, for the actors
 // past the footprint budget, the path its feet walked as one line.
-void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t index, const Frame& f,
+void AppendActor(std::string& out, const record::ActorRecord& actor, std::size_t index, const Frame& f,
                  bool footprints) {
   out += fmt::format("<g class=\"actor\" style=\"color:{}\"><title>{}</title>\n",
                      report::ActorColour(index), Escape(actor.name));
@@ -336,7 +336,7 @@ void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t in
     // Enlarged to kMinFootPx, but to no more than twice the true size: on a map of a large crowd
     // a bigger mark would cover the neighbours' steps.
     const double foot = std::clamp(kMinFootPx / f.px_per_m, body_foot, 2.0 * body_foot);
-    for (const sim::Footstep& step : actor.footsteps) {
+    for (const record::Footstep& step : actor.footsteps) {
       if (!IsFinite(step.to) || !std::isfinite(step.to_yaw)) continue;
       AppendFoot(out, step, foot);
     }
@@ -358,7 +358,7 @@ void AppendActor(std::string& out, const sim::ActorRecord& actor, std::size_t in
       y = ny;
     };
     add(0.5 * (actor.stance_left + actor.stance_right));
-    for (const sim::Footstep& step : actor.footsteps) add(step.to);
+    for (const record::Footstep& step : actor.footsteps) add(step.to);
     if (!d.empty() && d.back() != 'l') out += fmt::format("<path class=\"walked\" d=\"{}\"/>\n", d);
   }
   const Vec2 start = 0.5 * (actor.stance_left + actor.stance_right);
@@ -388,14 +388,14 @@ struct LabelBox {
 // and below it, where the label covers no earlier label, footprint or small obstacle (a leader
 // line joins them). The labelled actors are few (options.labelled_actors), so testing every box is
 // cheap.
-void AppendDecisions(std::string& out, const world::World& world, const sim::RunRecord& run,
+void AppendDecisions(std::string& out, const world::World& world, const record::RunRecord& run,
                      const ReportOptions& options, const Frame& f) {
   out += "<g class=\"decisions\">\n";
   const std::size_t labelled =
       std::min(run.actors.size(), static_cast<std::size_t>(std::max(0, options.labelled_actors)));
   std::vector<LabelBox> taken;
   for (std::size_t a = 0; a < labelled; ++a) {
-    for (const sim::Footstep& step : run.actors[a].footsteps) {
+    for (const record::Footstep& step : run.actors[a].footsteps) {
       if (!IsFinite(step.to)) continue;
       const double x = static_cast<double>(MapX(step.to)), y = static_cast<double>(MapY(step.to));
       const double r = f.Px(kMinFootPx * 0.5);
@@ -412,10 +412,10 @@ void AppendDecisions(std::string& out, const world::World& world, const sim::Run
   const double char_w = f.Px(kFontPx * 0.56);
   const double gap = f.Px(14);  // From the point to the nearest label line.
   for (std::size_t a = 0; a < labelled; ++a) {
-    const sim::ActorRecord& actor = run.actors[a];
-    for (const sim::Decision& d : actor.decisions) {
+    const record::ActorRecord& actor = run.actors[a];
+    for (const record::Decision& d : actor.decisions) {
       // Where the actor was when it decided; without root keys, at the obstacle.
-      Vec2 anchor = sim::RootAt(actor, d.t_s).position;
+      Vec2 anchor = record::RootAt(actor, d.t_s).position;
       if (actor.root.empty() || !IsFinite(anchor)) {
         if (!d.obstacle.valid() || d.obstacle.index() >= world.obstacles().size()) continue;
         anchor = world.obstacle(d.obstacle).center;
@@ -424,7 +424,7 @@ void AppendDecisions(std::string& out, const world::World& world, const sim::Run
       const std::string name = ObstacleName(world, d.obstacle);
       std::string text =
           fmt::format("{}: {}, τ {} s, H/L {}", name,
-                      d.action == sim::Action::kStepOver ? "step over" : "walk around",
+                      d.action == record::Action::kStepOver ? "step over" : "walk around",
                       Fixed(d.tau_s, 2), Fixed(d.height_over_leg, 2));
       if (run.actors.size() > 1) text = actor.name + " / " + text;
       // Code points, for the width (τ is one character of two bytes).
@@ -487,9 +487,9 @@ void AppendScaleBar(std::string& out, const Frame& f) {
 
 // How many actors, from the first, get a mark per footstep: whole actors while the marks stay
 // within options.max_footprints.
-std::size_t ActorsWithFootprints(const sim::RunRecord& run, const ReportOptions& options) {
+std::size_t ActorsWithFootprints(const record::RunRecord& run, const ReportOptions& options) {
   std::size_t total = 0, actors = 0;
-  for (const sim::ActorRecord& actor : run.actors) {
+  for (const record::ActorRecord& actor : run.actors) {
     total += actor.footsteps.size();
     if (total > static_cast<std::size_t>(std::max(0, options.max_footprints))) break;
     ++actors;
@@ -497,7 +497,7 @@ std::size_t ActorsWithFootprints(const sim::RunRecord& run, const ReportOptions&
   return actors;
 }
 
-std::string Map(const world::World& world, const sim::RunRecord& run,
+std::string Map(const world::World& world, const record::RunRecord& run,
                 const eval::RunMetrics& metrics, const ReportOptions& options) {
   const Frame f = MakeFrame(MapBounds(world, run), options);
   std::string out;
@@ -556,15 +556,15 @@ void AppendLegend(std::string& out) {
   out += "</div>\n";
 }
 
-void AppendActorTable(std::string& out, const sim::RunRecord& run,
+void AppendActorTable(std::string& out, const record::RunRecord& run,
                       const eval::RunMetrics& metrics) {
   out +=
       "<h2>Actors</h2>\n<table><tr><th>actor</th><th>goal</th><th>time [s]</th><th>steps</th>"
       "<th>speed [m/s]</th><th>stepped over</th><th>walked around</th><th>contacts</th></tr>\n";
   for (std::size_t i = 0; i < run.actors.size(); ++i) {
-    const sim::ActorRecord& actor = run.actors[i];
+    const record::ActorRecord& actor = run.actors[i];
     const eval::ActorMetrics* m = eval::FindActorMetrics(metrics, i, actor.name);
-    std::string goal = actor.reached_goal ? "reached" : sim::EndReasonName(actor.end_reason);
+    std::string goal = actor.reached_goal ? "reached" : record::EndReasonName(actor.end_reason);
     if (!actor.reached_goal && !actor.end_detail.empty()) goal += ": " + actor.end_detail;
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
@@ -637,13 +637,13 @@ void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tabl
 
 }  // namespace
 
-std::string ReportToHtml(const world::World& world, const sim::RunRecord& run,
+std::string ReportToHtml(const world::World& world, const record::RunRecord& run,
                          const eval::RunMetrics& metrics, const eval::SteerBenchScores* steerbench,
                          const std::vector<ReportRealismTable>& realism,
                          const ReportOptions& options) {
   int reached = 0;
   double duration = 0.0;
-  for (const sim::ActorRecord& actor : run.actors) {
+  for (const record::ActorRecord& actor : run.actors) {
     if (actor.reached_goal) ++reached;
     if (std::isfinite(actor.time_s)) duration = std::max(duration, actor.time_s);
   }

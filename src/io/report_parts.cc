@@ -11,7 +11,7 @@ std::string ObstacleName(const world::World& world, ObstacleId id) {
   return world.obstacle(id).name;
 }
 
-std::size_t DetailedActors(const sim::RunRecord& run, const ReportOptions& options) {
+std::size_t DetailedActors(const record::RunRecord& run, const ReportOptions& options) {
   return std::min(run.actors.size(),
                   static_cast<std::size_t>(std::max(0, options.detailed_actors)));
 }

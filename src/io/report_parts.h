@@ -11,7 +11,7 @@
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/io/chart.h"
 #include "tauwalk/io/report_html.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::io::report {
@@ -37,15 +37,15 @@ std::string ObstacleName(const world::World& world, ObstacleId id);
 inline const char* ActorColour(std::size_t index) { return chart::LineColour(index); }
 
 // How many actors, from the first, get side views and time lines (options.detailed_actors).
-std::size_t DetailedActors(const sim::RunRecord& run, const ReportOptions& options);
+std::size_t DetailedActors(const record::RunRecord& run, const ReportOptions& options);
 
 // The page's "Crossings, seen from the side" section: one side view per crossing of the detailed
 // actors (report_side_view.cc).
-void AppendSideViews(std::string& out, const world::World& world, const sim::RunRecord& run,
+void AppendSideViews(std::string& out, const world::World& world, const record::RunRecord& run,
                      const eval::RunMetrics& metrics, const ReportOptions& options);
 
 // The page's "Time lines" section: one chart per detailed actor (report_timeline.cc).
-void AppendTimelines(std::string& out, const world::World& world, const sim::RunRecord& run,
+void AppendTimelines(std::string& out, const world::World& world, const record::RunRecord& run,
                      const eval::RunMetrics& metrics, const ReportOptions& options);
 
 // The CSS of both sections, for the page's <style> (their classes are prefixed by the section's

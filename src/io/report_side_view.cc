@@ -40,17 +40,17 @@ struct ViewFigures {
   ObstacleId obstacle;
   int lead_step = -1;
   int trail_step = -1;
-  const sim::Crossing* planned = nullptr;
+  const record::Crossing* planned = nullptr;
   const eval::CrossingFigures* measured = nullptr;
 };
 
 // The record's crossings in order, each paired with the measured crossing of the same obstacle (the
 // same lead swing if there is one), then the measured crossings left over.
-std::vector<ViewFigures> PairCrossings(const sim::ActorRecord& actor,
+std::vector<ViewFigures> PairCrossings(const record::ActorRecord& actor,
                                        const eval::ActorMetrics* metrics) {
   std::vector<ViewFigures> views;
   std::vector<bool> used(metrics != nullptr ? metrics->crossings.size() : 0, false);
-  auto find = [&](const sim::Crossing& c) -> std::optional<std::size_t> {
+  auto find = [&](const record::Crossing& c) -> std::optional<std::size_t> {
     std::optional<std::size_t> same_obstacle;
     for (std::size_t i = 0; i < used.size(); ++i) {
       const eval::CrossingFigures& m = metrics->crossings[i];
@@ -60,7 +60,7 @@ std::vector<ViewFigures> PairCrossings(const sim::ActorRecord& actor,
     }
     return same_obstacle;
   };
-  for (const sim::Crossing& c : actor.crossings) {
+  for (const record::Crossing& c : actor.crossings) {
     ViewFigures v{c.obstacle, c.lead_step, c.trail_step, &c, nullptr};
     if (const std::optional<std::size_t> i = find(c)) {
       used[*i] = true;
@@ -76,14 +76,14 @@ std::vector<ViewFigures> PairCrossings(const sim::ActorRecord& actor,
   return views;
 }
 
-const sim::Footstep* StepAt(const sim::ActorRecord& actor, int index) {
+const record::Footstep* StepAt(const record::ActorRecord& actor, int index) {
   if (index < 0 || static_cast<std::size_t>(index) >= actor.footsteps.size()) return nullptr;
-  const sim::Footstep& s = actor.footsteps[static_cast<std::size_t>(index)];
+  const record::Footstep& s = actor.footsteps[static_cast<std::size_t>(index)];
   return IsFinite(s.from) && IsFinite(s.to) && std::isfinite(s.apex_m) ? &s : nullptr;
 }
 
 // The walking direction of a swing: from->to, or its landing heading when it does not move.
-Vec2 SwingDirection(const sim::Footstep& s) {
+Vec2 SwingDirection(const record::Footstep& s) {
   const Vec2 d = s.to - s.from;
   const double length = d.norm();
   return length > 1e-9 ? Vec2(d / length) : YawToDirection(s.to_yaw);
@@ -109,7 +109,7 @@ std::optional<world::Interval> CutOnAxis(const world::Obstacle& o, const Vec2& f
 
 // Where a swing's line cuts `o` between lift-off and landing, in the axis' x. Nothing when it does
 // not.
-std::optional<world::Interval> SwingCut(const world::Obstacle& o, const sim::Footstep& s,
+std::optional<world::Interval> SwingCut(const world::Obstacle& o, const record::Footstep& s,
                                         const Axis& axis) {
   const Vec2 d = s.to - s.from;
   const double length = d.norm();
@@ -140,10 +140,10 @@ struct SideGeometry {
 
 std::vector<OtherCut> OthersUnderTheSwings(const world::World& world,
                                            const world::Obstacle& crossed,
-                                           const sim::Footstep& lead, const sim::Footstep* trail,
+                                           const record::Footstep& lead, const record::Footstep* trail,
                                            const Axis& axis) {
   std::vector<ObstacleId> ids, near;
-  for (const sim::Footstep* s : {&lead, trail}) {
+  for (const record::Footstep* s : {&lead, trail}) {
     if (s == nullptr) continue;
     world.QueryDisc(0.5 * (s->from + s->to), 0.5 * (s->to - s->from).norm(), near);
     ids.insert(ids.end(), near.begin(), near.end());
@@ -161,7 +161,7 @@ std::vector<OtherCut> OthersUnderTheSwings(const world::World& world,
   return others;
 }
 
-std::vector<Vec2> FootPath(const sim::Footstep& s, const Axis& axis, double crossing) {
+std::vector<Vec2> FootPath(const record::Footstep& s, const Axis& axis, double crossing) {
   std::vector<double> fractions;
   for (int i = 0; i <= kPathSamples; ++i)
     fractions.push_back(static_cast<double>(i) / kPathSamples);
@@ -179,7 +179,7 @@ std::vector<Vec2> FootPath(const sim::Footstep& s, const Axis& axis, double cros
 }
 
 SideGeometry Geometry(const world::World& world, const world::Obstacle& o,
-                      const sim::Footstep& lead, const sim::Footstep* trail, double lead_f,
+                      const record::Footstep& lead, const record::Footstep* trail, double lead_f,
                       double trail_f) {
   SideGeometry g;
   g.axis.origin = lead.from;
@@ -250,7 +250,7 @@ std::string Points(const std::vector<Vec2>& path, const Chart& c) {
 
 // A swing's foot path, its footfalls on the ground, and the foot (heel to toe, a bar) where it
 // passes over the obstacle.
-void AppendSwing(std::string& out, const sim::Footstep& s, const std::vector<Vec2>& path,
+void AppendSwing(std::string& out, const record::Footstep& s, const std::vector<Vec2>& path,
                  double fraction, const Axis& axis, const body::Body& body, const Chart& c,
                  const char* role) {
   out += fmt::format("<polyline class=\"{}-path\" points=\"{}\"/>\n", role, Points(path, c));
@@ -290,12 +290,12 @@ void AppendFactsRow(std::string& out, const char* role, int step, const Passage&
 
 // The figures beside the view: where each foot passed over the obstacle and how high above it, as
 // the planner recorded them and as measured from the footsteps, and the human aims.
-void AppendFacts(std::string& out, const ViewFigures& v, const sim::Footstep* trail,
+void AppendFacts(std::string& out, const ViewFigures& v, const record::Footstep* trail,
                  const body::Body& body) {
   // Lead 80 % / trail 35 % of the swing (Sparrow et al. 1996, via the paper, section 3); toe
   // clearance 0.18 L lead, 0.15 L trail (Kuo et al. 2022, Table 1): GaitConfig's defaults.
   const gait::GaitConfig aims;
-  const sim::Crossing* p = v.planned;
+  const record::Crossing* p = v.planned;
   const eval::CrossingFigures* m = v.measured;
   out +=
       "<div><table class=\"sv-facts\"><tr><th rowspan=\"2\">swing</th><th rowspan=\"2\">step</th>"
@@ -329,17 +329,17 @@ void AppendFacts(std::string& out, const ViewFigures& v, const sim::Footstep* tr
 }
 
 // The swing's line in the heading: which foot, which step, where over the obstacle and how high.
-std::string SwingLine(const char* role, const sim::Footstep& s, int index, double fraction,
+std::string SwingLine(const char* role, const record::Footstep& s, int index, double fraction,
                       double clearance) {
   return fmt::format("{} ({} foot, step {}): over it at {} of its swing, clearance {} m", role,
-                     sim::FootName(s.foot), index, Fixed(fraction, 2), Fixed(clearance, 3));
+                     record::FootName(s.foot), index, Fixed(fraction, 2), Fixed(clearance, 3));
 }
 
 // The svg's first lines: the obstacle, its height, H/L and depth and the lead foot; then a key
 // line per swing with where it passed over the obstacle and how high above it.
 void AppendHeading(std::string& out, const std::string& name, const world::Obstacle& o,
-                   const SideGeometry& g, const sim::ActorRecord& actor, const ViewFigures& v,
-                   const sim::Footstep& lead, const sim::Footstep* trail) {
+                   const SideGeometry& g, const record::ActorRecord& actor, const ViewFigures& v,
+                   const record::Footstep& lead, const record::Footstep* trail) {
   // The figures written are the record's, else the measured ones.
   const double lead_f = v.planned ? v.planned->lead_fraction : v.measured->lead_fraction;
   const double trail_f = v.planned ? v.planned->trail_fraction : v.measured->trail_fraction;
@@ -351,7 +351,7 @@ void AppendHeading(std::string& out, const std::string& name, const world::Obsta
   out += fmt::format(
       "<text class=\"heading\" x=\"8\" y=\"{}\">{} · H {} m · H/L {} · {} · lead: {} foot</text>\n",
       Px(kLinePx), name, Fixed(o.height, 2), leg > 0.0 ? Fixed(o.height / leg, 2) : "-", depth,
-      sim::FootName(lead.foot));
+      record::FootName(lead.foot));
   out += fmt::format(
       "<path class=\"sv-key lead\" d=\"M8 {}h22\"/><text x=\"36\" y=\"{}\">{}</text>\n",
       Px(2 * kLinePx - 4), Px(2 * kLinePx), SwingLine("lead", lead, v.lead_step, lead_f, lead_c));
@@ -387,10 +387,10 @@ void AppendObstacles(std::string& out, const std::string& name, const world::Obs
   }
 }
 
-void AppendSideView(std::string& out, const world::World& world, const sim::ActorRecord& actor,
+void AppendSideView(std::string& out, const world::World& world, const record::ActorRecord& actor,
                     const ViewFigures& v) {
-  const sim::Footstep* lead = StepAt(actor, v.lead_step);
-  const sim::Footstep* trail = StepAt(actor, v.trail_step);
+  const record::Footstep* lead = StepAt(actor, v.lead_step);
+  const record::Footstep* trail = StepAt(actor, v.trail_step);
   const std::string name = Escape(ObstacleName(world, v.obstacle));
   if (lead == nullptr || !v.obstacle.valid() || v.obstacle.index() >= world.obstacles().size()) {
     out += fmt::format("<p>{}: no footstep recorded for its crossing.</p>\n", name);
@@ -428,7 +428,7 @@ void AppendSideView(std::string& out, const world::World& world, const sim::Acto
 
 }  // namespace
 
-void AppendSideViews(std::string& out, const world::World& world, const sim::RunRecord& run,
+void AppendSideViews(std::string& out, const world::World& world, const record::RunRecord& run,
                      const eval::RunMetrics& metrics, const ReportOptions& options) {
   const std::size_t detailed = DetailedActors(run, options);
   out += "<h2>Crossings, seen from the side</h2>\n";
@@ -449,7 +449,7 @@ void AppendSideViews(std::string& out, const world::World& world, const sim::Run
   }
   std::string without;
   for (std::size_t a = 0; a < detailed; ++a) {
-    const sim::ActorRecord& actor = run.actors[a];
+    const record::ActorRecord& actor = run.actors[a];
     const std::vector<ViewFigures> views =
         PairCrossings(actor, eval::FindActorMetrics(metrics, a, actor.name));
     if (views.empty()) {

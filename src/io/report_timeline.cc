@@ -33,15 +33,15 @@ constexpr double kStripPx = 30.0;  // The footfall rows under the plot: left, th
 
 // The obstacles an actor met: those it decided about, then those it crossed (recorded or
 // measured), each once, in that order.
-std::vector<ObstacleId> ObstaclesMet(const world::World& world, const sim::ActorRecord& actor,
+std::vector<ObstacleId> ObstaclesMet(const world::World& world, const record::ActorRecord& actor,
                                      const eval::ActorMetrics* metrics) {
   std::vector<ObstacleId> met;
   auto add = [&](ObstacleId id) {
     if (!id.valid() || id.index() >= world.obstacles().size()) return;
     if (std::find(met.begin(), met.end(), id) == met.end()) met.push_back(id);
   };
-  for (const sim::Decision& d : actor.decisions) add(d.obstacle);
-  for (const sim::Crossing& c : actor.crossings) add(c.obstacle);
+  for (const record::Decision& d : actor.decisions) add(d.obstacle);
+  for (const record::Crossing& c : actor.crossings) add(c.obstacle);
   if (metrics != nullptr) {
     for (const eval::CrossingFigures& c : metrics->crossings) add(c.obstacle);
   }
@@ -64,7 +64,7 @@ double NearEdgeAhead(const world::Obstacle& o, const Vec2& position, const Vec2&
 // the actor stands; the last ends where τ reaches 0 (the obstacle reached or passed).
 using Piece = std::vector<Vec2>;
 
-std::vector<Piece> TraceTau(const world::Obstacle& o, const sim::ActorRecord& actor, double t0,
+std::vector<Piece> TraceTau(const world::Obstacle& o, const record::ActorRecord& actor, double t0,
                             double t1, double view_range_m) {
   std::vector<Piece> pieces;
   if (actor.root.empty()) return pieces;
@@ -75,7 +75,7 @@ std::vector<Piece> TraceTau(const world::Obstacle& o, const sim::ActorRecord& ac
   bool seen = false, open = false;
   for (long long i = 0; i <= n; ++i) {
     const double t = std::min(t0 + static_cast<double>(i) * kSampleS, t1);
-    const sim::RootKey root = sim::RootAt(actor, t);
+    const record::RootKey root = record::RootAt(actor, t);
     if (!IsFinite(root.position) || !std::isfinite(root.yaw)) continue;
     const double d = NearEdgeAhead(o, root.position, YawToDirection(root.yaw), half_width);
     const bool moving = std::isfinite(root.speed) && root.speed > 1e-6;
@@ -125,14 +125,14 @@ struct TauLine {
 };
 
 // The time line's horizontal extent: the root's, the footsteps' and the decisions'.
-std::pair<double, double> TimeRange(const sim::ActorRecord& actor) {
+std::pair<double, double> TimeRange(const record::ActorRecord& actor) {
   double t0 = actor.root.empty() ? actor.start_time_s : actor.root.front().t;
   double t1 = std::max(t0, actor.time_s);
-  for (const sim::Footstep& s : actor.footsteps) {
+  for (const record::Footstep& s : actor.footsteps) {
     if (std::isfinite(s.lift_s)) t0 = std::min(t0, s.lift_s);
     if (std::isfinite(s.land_s)) t1 = std::max(t1, s.land_s);
   }
-  for (const sim::Decision& d : actor.decisions) {
+  for (const record::Decision& d : actor.decisions) {
     if (std::isfinite(d.t_s)) t1 = std::max(t1, d.t_s);
   }
   if (!std::isfinite(t0)) t0 = 0.0;
@@ -191,8 +191,8 @@ void PlaceLabels(std::vector<Slot>& slots) {
 // A decision's label: its action and perceived τ. The obstacle is told by the label's colour, that
 // of its τ line (and by the tooltip): with its name, the labels of decisions a few steps apart
 // would need a row each.
-std::string DecisionText(const sim::Decision& d) {
-  return fmt::format("{}, τ {} s", sim::ActionName(d.action), Fixed(d.tau_s, 2));
+std::string DecisionText(const record::Decision& d) {
+  return fmt::format("{}, τ {} s", record::ActionName(d.action), Fixed(d.tau_s, 2));
 }
 
 std::string PathData(const std::vector<Piece>& pieces, const Chart& c) {
@@ -205,15 +205,15 @@ std::string PathData(const std::vector<Piece>& pieces, const Chart& c) {
   return d;
 }
 
-void AppendFootfalls(std::string& out, const sim::ActorRecord& actor, const Chart& c) {
+void AppendFootfalls(std::string& out, const record::ActorRecord& actor, const Chart& c) {
   const double left_row = c.bottom() + 5.0, right_row = c.bottom() + 18.0;
   out += fmt::format(
       "<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"end\">left</text><text class=\"tick\" "
       "x=\"{}\" y=\"{}\" text-anchor=\"end\">right</text>\n",
       Px(c.left - 6.0), Px(left_row + 8.0), Px(c.left - 6.0), Px(right_row + 8.0));
-  for (const sim::Footstep& s : actor.footsteps) {
+  for (const record::Footstep& s : actor.footsteps) {
     if (!std::isfinite(s.land_s)) continue;
-    const bool left = s.foot == sim::Foot::kLeft;
+    const bool left = s.foot == record::Foot::kLeft;
     out +=
         fmt::format("<rect class=\"footfall {}\" x=\"{}\" y=\"{}\" width=\"3\" height=\"9\"/>\n",
                     left ? "fl" : "fr", Px(c.X(s.land_s) - 1.5), Px(left ? left_row : right_row));
@@ -229,14 +229,14 @@ struct Layout {
   double width = 0.0, height = 0.0;
 };
 
-Layout LayOut(const sim::ActorRecord& actor, const std::vector<std::string>& names, double t0,
+Layout LayOut(const record::ActorRecord& actor, const std::vector<std::string>& names, double t0,
               double t1, double tau_top) {
   Layout l;
   const double plot_w = std::clamp((t1 - t0) * kPxPerS, kMinPlotPx, kMaxPlotPx);
   l.legend = LayOutLegend(names, kLeftPx, plot_w);
   // Decision labels go in rows above the plot, each starting at its marker (or ending there, when
   // it would run past the right edge).
-  for (const sim::Decision& d : actor.decisions) {
+  for (const record::Decision& d : actor.decisions) {
     const double x = kLeftPx + (d.t_s - t0) / (t1 - t0) * plot_w;
     const double w = static_cast<double>(CodePoints(DecisionText(d))) * kCharPx;
     const bool flip = x + 3.0 + w > kLeftPx + plot_w + kRightPx;
@@ -273,7 +273,7 @@ void AppendLegend(std::string& out, const std::vector<std::string>& names,
 
 // The axes, the baseline τ = 0, and τ = 2 t_s: the paper's look-ahead (a step is adjusted when an
 // obstacle's τ is within two normal step times of the coming footfall's).
-void AppendAxes(std::string& out, const sim::ActorRecord& actor, const Chart& c) {
+void AppendAxes(std::string& out, const record::ActorRecord& actor, const Chart& c) {
   const double look_ahead = 2.0 * actor.body.step_time;
   if (std::isfinite(look_ahead) && look_ahead > 0.0 && look_ahead < c.y1) {
     out += fmt::format(
@@ -308,11 +308,11 @@ void AppendTauLines(std::string& out, const std::vector<std::string>& names,
 
 // A marker per decision: a dashed vertical from its label down through the plot, a dot at the τ
 // the actor perceived, label and dot in the colour of the obstacle's line.
-void AppendDecisionMarks(std::string& out, const world::World& world, const sim::ActorRecord& actor,
+void AppendDecisionMarks(std::string& out, const world::World& world, const record::ActorRecord& actor,
                          const std::vector<TauLine>& lines, const Layout& l) {
   const Chart& c = l.c;
   for (std::size_t k = 0; k < actor.decisions.size(); ++k) {
-    const sim::Decision& d = actor.decisions[k];
+    const record::Decision& d = actor.decisions[k];
     const Slot& s = l.slots[k];
     const double baseline = c.top - 6.0 - kLinePx * static_cast<double>(s.row);
     const auto line = std::find_if(lines.begin(), lines.end(),
@@ -333,7 +333,7 @@ void AppendDecisionMarks(std::string& out, const world::World& world, const sim:
   }
 }
 
-void AppendTimeline(std::string& out, const world::World& world, const sim::ActorRecord& actor,
+void AppendTimeline(std::string& out, const world::World& world, const record::ActorRecord& actor,
                     const eval::ActorMetrics* metrics, const ReportOptions& options) {
   const auto [t0, t1] = TimeRange(actor);
   std::vector<TauLine> lines;
@@ -346,7 +346,7 @@ void AppendTimeline(std::string& out, const world::World& world, const sim::Acto
       for (const Vec2& p : piece) tau_max = std::max(tau_max, p.y());
     }
   }
-  for (const sim::Decision& d : actor.decisions) {
+  for (const record::Decision& d : actor.decisions) {
     if (std::isfinite(d.tau_s)) tau_max = std::max(tau_max, d.tau_s);
   }
   const Layout l = LayOut(actor, names, t0, t1, std::min(kMaxTauS, std::ceil(tau_max)));
@@ -368,7 +368,7 @@ void AppendTimeline(std::string& out, const world::World& world, const sim::Acto
 
 }  // namespace
 
-void AppendTimelines(std::string& out, const world::World& world, const sim::RunRecord& run,
+void AppendTimelines(std::string& out, const world::World& world, const record::RunRecord& run,
                      const eval::RunMetrics& metrics, const ReportOptions& options) {
   const std::size_t detailed = DetailedActors(run, options);
   out += "<h2>Time lines: τ of the obstacles ahead, footfalls, decisions</h2>\n";

@@ -32,9 +32,9 @@ Json BodyJson(const body::Body& body) {
   return json;
 }
 
-Json FootstepJson(const sim::Footstep& step) {
+Json FootstepJson(const record::Footstep& step) {
   Json json = Json::object();
-  json["foot"] = sim::FootName(step.foot);
+  json["foot"] = record::FootName(step.foot);
   json["lift_s"] = Number(step.lift_s);
   json["land_s"] = Number(step.land_s);
   json["from"] = Point(step.from);
@@ -44,21 +44,21 @@ Json FootstepJson(const sim::Footstep& step) {
   return json;
 }
 
-Json DecisionJson(const world::World& world, const sim::Decision& decision) {
+Json DecisionJson(const world::World& world, const record::Decision& decision) {
   Json json = Json::object();
   json["obstacle"] = ObstacleName(world, decision.obstacle);
   json["t_s"] = Number(decision.t_s);
   json["tau_s"] = Number(decision.tau_s);
   json["height_over_leg"] = Number(decision.height_over_leg);
   json["depth_over_step"] = Number(decision.depth_over_step);
-  json["action"] = sim::ActionName(decision.action);
+  json["action"] = record::ActionName(decision.action);
   json["reason"] = decision.reason.str();
   return json;
 }
 
 // A measured crossing. The lead foot is read off the footstep the lead swing is, so the trace
 // cannot contradict itself; a crossing with one swing over the obstacle has null trail fields.
-Json CrossingJson(const world::World& world, const sim::ActorRecord& actor,
+Json CrossingJson(const world::World& world, const record::ActorRecord& actor,
                   const eval::CrossingFigures& crossing) {
   const int step_count = static_cast<int>(actor.footsteps.size());
   const bool has_lead = crossing.lead_step >= 0 && crossing.lead_step < step_count;
@@ -68,7 +68,7 @@ Json CrossingJson(const world::World& world, const sim::ActorRecord& actor,
 
   Json json = Json::object();
   json["obstacle"] = std::move(name);
-  json["lead"] = has_lead ? Json(sim::FootName(actor.footsteps[crossing.lead_step].foot)) : Json();
+  json["lead"] = has_lead ? Json(record::FootName(actor.footsteps[crossing.lead_step].foot)) : Json();
   json["lead_fraction"] = Number(crossing.lead_fraction);
   json["trail_fraction"] = has_trail ? Number(crossing.trail_fraction) : Json();
   json["lead_clearance_m"] = Number(crossing.lead_clearance_m);
@@ -78,12 +78,12 @@ Json CrossingJson(const world::World& world, const sim::ActorRecord& actor,
   return json;
 }
 
-Json ActorJson(const world::World& world, const sim::ActorRecord& actor,
+Json ActorJson(const world::World& world, const record::ActorRecord& actor,
                const eval::ActorMetrics* measured) {
   Json footsteps = Json::array();
-  for (const sim::Footstep& step : actor.footsteps) footsteps.push_back(FootstepJson(step));
+  for (const record::Footstep& step : actor.footsteps) footsteps.push_back(FootstepJson(step));
   Json decisions = Json::array();
-  for (const sim::Decision& decision : actor.decisions) {
+  for (const record::Decision& decision : actor.decisions) {
     decisions.push_back(DecisionJson(world, decision));
   }
   Json crossings = Json::array();
@@ -97,7 +97,7 @@ Json ActorJson(const world::World& world, const sim::ActorRecord& actor,
   json["id"] = actor.name;
   json["body"] = BodyJson(actor.body);
   json["reached_goal"] = actor.reached_goal;
-  json["end_reason"] = sim::EndReasonName(actor.end_reason);
+  json["end_reason"] = record::EndReasonName(actor.end_reason);
   if (!actor.end_detail.empty()) json["end_detail"] = actor.end_detail;
   json["time_s"] = Number(actor.time_s);
   json["goal"] = Point(actor.goal);
@@ -112,11 +112,11 @@ Json ActorJson(const world::World& world, const sim::ActorRecord& actor,
 
 }  // namespace
 
-std::string TraceToJson(const world::World& world, const sim::RunRecord& run,
+std::string TraceToJson(const world::World& world, const record::RunRecord& run,
                         const eval::RunMetrics& metrics) {
   Json actors = Json::array();
   for (std::size_t i = 0; i < run.actors.size(); ++i) {
-    const sim::ActorRecord& actor = run.actors[i];
+    const record::ActorRecord& actor = run.actors[i];
     actors.push_back(ActorJson(world, actor, eval::FindActorMetrics(metrics, i, actor.name)));
   }
   Json json = Json::object();

@@ -130,10 +130,10 @@ ActorState Crowd::state(std::size_t actor) const {
   return {view.position, view.velocity, impl_->walkers[actor].done()};
 }
 
-const ActorRecord& Crowd::record(std::size_t actor) const { return impl_->walkers[actor].record(); }
+const record::ActorRecord& Crowd::record(std::size_t actor) const { return impl_->walkers[actor].record(); }
 
-RunRecord Crowd::TakeRecord() {
-  RunRecord run;
+record::RunRecord Crowd::TakeRecord() {
+  record::RunRecord run;
   run.dt_s = impl_->config.dt_s;
   run.actors.reserve(impl_->walkers.size());
   for (Walker& w : impl_->walkers) run.actors.push_back(w.TakeRecord(impl_->last_step_t));

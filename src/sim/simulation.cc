@@ -7,7 +7,7 @@
 
 namespace tauwalk::sim {
 
-Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
+Result<record::RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
                            const SimConfig& config, const SimProgressFn& progress) {
   Result<Crowd> crowd = Crowd::Create(scene, world, config);
   if (!crowd.ok()) return crowd.errors();
@@ -21,7 +21,7 @@ Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& wo
     }
     if (all_done) break;
   }
-  RunRecord run = crowd->TakeRecord();
+  record::RunRecord run = crowd->TakeRecord();
   run.scene_name = scene.name;
   return run;
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <span>
 
-#include "sim/root_motion.h"
+#include "tauwalk/record/root_motion.h"
 #include "tauwalk/affordance/affordance.h"
 #include "tauwalk/gait/swing.h"
 #include "tauwalk/steering/social.h"
@@ -417,7 +417,8 @@ void Walker::Perceive(double t, double dt) {
         above_knee ? (p.lateral_max_over_eye >= -body && p.lateral_min_over_eye <= body)
                    : p.in_path;
     if (!in_the_way) continue;
-    const affordance::Verdict v = affordance::Decide(p, body_, config_.affordance, config_.gait);
+    const affordance::Verdict v = affordance::Decide(p, body_, config_.affordance,
+                                                       gait::MaxCrossingDepthInSteps(body_, config_.gait));
     Decision d;
     d.obstacle = p.obstacle;
     d.t_s = t;
@@ -425,11 +426,10 @@ void Walker::Perceive(double t, double dt) {
     d.height_over_eye = p.height_over_eye;
     d.height_over_leg = v.height_over_leg;
     d.depth_over_step = v.depth_in_steps;
-    d.action =
-        v.affordance == affordance::Affordance::kStepOver ? Action::kStepOver : Action::kWalkAround;
+    d.action = v.action;
     d.reason = v.reason;
     record_.decisions.push_back(d);
-    if (d.action == Action::kStepOver) {
+    if (d.action == record::Action::kStepOver) {
       verdicts_[i] = Verdict::kStepOver;
       hurdles_.push_back(p.obstacle);
     } else {
@@ -1039,7 +1039,7 @@ void Walker::SwitchToWalkAround(ObstacleId id, double t, const char* why) {
   const world::Obstacle& o = world_.obstacle(id);
   d.height_over_eye = o.height / body_.eye_height;
   d.height_over_leg = o.height / body_.leg_length;
-  d.action = Action::kWalkAround;
+  d.action = record::Action::kWalkAround;
   d.reason = why;
   record_.decisions.push_back(d);
 }

@@ -7,18 +7,27 @@
 #include <vector>
 
 #include "sim/crowd_grid.h"
-#include "sim/root_motion.h"
+#include "tauwalk/record/root_motion.h"
 #include "tauwalk/body/body.h"
 #include "tauwalk/gait/footstep_planner.h"
 #include "tauwalk/navigation/navmesh.h"
 #include "tauwalk/perception/perception.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/sim/sim_config.h"
 #include "tauwalk/steering/social.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::sim {
+
+using record::ActorRecord;
+using record::Crossing;
+using record::Decision;
+using record::EndReason;
+using record::Foot;
+using record::Footstep;
+using record::RootArc;
+using record::RootKey;
 
 class Walker {
  public:

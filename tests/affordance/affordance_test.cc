@@ -1,5 +1,7 @@
 #include "tauwalk/affordance/affordance.h"
 
+#include "tauwalk/gait/footstep_planner.h"
+
 #include <gtest/gtest.h>
 
 #include "support/obstacles.h"
@@ -23,35 +25,35 @@ perception::Percept PerceiveBox(const body::Body& b, double height, double depth
   return perception::PerceiveObstacle(o, before, now, kDt, 0.12, {}).value();
 }
 
-Affordance DecideFor(double actor_height, double obstacle_height, double depth = 0.06) {
+record::Action DecideFor(double actor_height, double obstacle_height, double depth = 0.06) {
   const body::Body b = BodyOf(actor_height);
-  return Decide(PerceiveBox(b, obstacle_height, depth), b, {}, {}).affordance;
+  return Decide(PerceiveBox(b, obstacle_height, depth), b, {}, gait::MaxCrossingDepthInSteps(b, {})).action;
 }
 
 TEST(AffordanceTest, BodyScaledRailIsSteppedOverByATallActorAndWalkedAroundByAShortOne) {
   // 0.33 m against leg lengths of 0.53 H: 0.33 / 1.03 = 0.32 and 0.33 / 0.80 = 0.42.
-  EXPECT_EQ(DecideFor(1.95, 0.33), Affordance::kStepOver);
-  EXPECT_EQ(DecideFor(1.50, 0.33), Affordance::kWalkAround);
+  EXPECT_EQ(DecideFor(1.95, 0.33), record::Action::kStepOver);
+  EXPECT_EQ(DecideFor(1.50, 0.33), record::Action::kWalkAround);
 }
 
 TEST(AffordanceTest, ThresholdIsFourTenthsOfLegLength) {
   const double leg = BodyOf(1.75).leg_length;
-  EXPECT_EQ(DecideFor(1.75, 0.39 * leg), Affordance::kStepOver);
-  EXPECT_EQ(DecideFor(1.75, 0.41 * leg), Affordance::kWalkAround);
+  EXPECT_EQ(DecideFor(1.75, 0.39 * leg), record::Action::kStepOver);
+  EXPECT_EQ(DecideFor(1.75, 0.41 * leg), record::Action::kWalkAround);
 }
 
 TEST(AffordanceTest, UsesThePerceivedHeightOverLeg) {
   const body::Body b = BodyOf(1.75);
-  const Verdict v = Decide(PerceiveBox(b, 0.2, 0.06), b, {}, {});
+  const Verdict v = Decide(PerceiveBox(b, 0.2, 0.06), b, {}, gait::MaxCrossingDepthInSteps(b, {}));
   EXPECT_NEAR(v.height_over_leg, 0.2 / b.leg_length, 0.002);
   EXPECT_NE(v.reason.view().find("L <"), std::string_view::npos);
 }
 
 TEST(AffordanceTest, ALowObstacleTooDeepForOneStepIsWalkedAround) {
   const body::Body b = BodyOf(1.75);
-  const double limit_m = MaxDepthInSteps(b, {}) * b.step_length;
-  EXPECT_EQ(DecideFor(1.75, 0.1, limit_m - 0.03), Affordance::kStepOver);
-  EXPECT_EQ(DecideFor(1.75, 0.1, limit_m + 0.05), Affordance::kWalkAround);
+  const double limit_m = gait::MaxCrossingDepthInSteps(b, {}) * b.step_length;
+  EXPECT_EQ(DecideFor(1.75, 0.1, limit_m - 0.03), record::Action::kStepOver);
+  EXPECT_EQ(DecideFor(1.75, 0.1, limit_m + 0.05), record::Action::kWalkAround);
 }
 
 TEST(AffordanceTest, DepthLimitFollowsFromFootAndLongestStep) {
@@ -59,10 +61,10 @@ TEST(AffordanceTest, DepthLimitFollowsFromFootAndLongestStep) {
   const gait::GaitConfig g;
   const double expected = 2.0 * ((1.0 - g.lead_fraction) * 2.0 * g.max_step_ratio -
                                  (b.heel_behind_centre + g.edge_margin_m) / b.step_length);
-  EXPECT_NEAR(MaxDepthInSteps(b, g), expected, 1e-12);
+  EXPECT_NEAR(gait::MaxCrossingDepthInSteps(b, g), expected, 1e-12);
   // About half a metre for an adult.
-  EXPECT_GT(MaxDepthInSteps(b, g) * b.step_length, 0.45);
-  EXPECT_LT(MaxDepthInSteps(b, g) * b.step_length, 0.55);
+  EXPECT_GT(gait::MaxCrossingDepthInSteps(b, g) * b.step_length, 0.45);
+  EXPECT_LT(gait::MaxCrossingDepthInSteps(b, g) * b.step_length, 0.55);
 }
 
 }  // namespace

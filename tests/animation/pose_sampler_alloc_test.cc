@@ -16,7 +16,7 @@ namespace {
 TEST(PoseSamplerAllocations, NoneOncePoseHasItsJoints) {
   const scene::SceneDesc scene = scene::StreetScene();
   const world::World world(scene);
-  const sim::ActorRecord actor = sim::Simulate(scene, world).value().actors.front();
+  const record::ActorRecord actor = sim::Simulate(scene, world).value().actors.front();
   const Skeleton skeleton = MakeSkeleton(actor.body);
   PoseSampler sampler(actor, skeleton, world);
   ASSERT_GT(sampler.frame_count(), 100);

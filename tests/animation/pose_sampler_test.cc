@@ -36,7 +36,7 @@ constexpr double kNearFrameRotationToleranceRad = 2e-3;  // [rad]
 struct Walk {
   scene::SceneDesc scene;
   std::unique_ptr<world::World> world;
-  sim::ActorRecord actor;
+  record::ActorRecord actor;
   Skeleton skeleton;
 };
 
@@ -61,9 +61,9 @@ Walk CrowdWalker() {
   spec.trip_m = 20.0;
   w.scene = scene::CrowdGridScene(spec);
   w.world = std::make_unique<world::World>(w.scene);
-  const sim::RunRecord run = sim::Simulate(w.scene, *w.world).value();
+  const record::RunRecord run = sim::Simulate(w.scene, *w.world).value();
   const auto most = std::max_element(run.actors.begin(), run.actors.end(),
-                                     [](const sim::ActorRecord& a, const sim::ActorRecord& b) {
+                                     [](const record::ActorRecord& a, const record::ActorRecord& b) {
                                        return a.crossings.size() < b.crossings.size();
                                      });
   w.actor = *most;
@@ -215,12 +215,12 @@ TEST(PoseSamplerTest, AnActorThatNeverStepsStandsAsInItsClip) {
   // No footsteps: the clip is the one frame at t = 0, and the sampler agrees.
   const scene::SceneDesc scene = scene::StreetScene();
   const world::World world(scene);
-  sim::ActorRecord actor;
+  record::ActorRecord actor;
   actor.name = "stander";
   actor.body = body::MakeBody(1.75, 1.35).value();
   actor.stance_left = Vec2(0.0, 0.1);
   actor.stance_right = Vec2(0.0, -0.1);
-  actor.root.push_back(sim::RootKey{.t = 0.0, .position = Vec2::Zero(), .yaw = 0.0, .speed = 0.0});
+  actor.root.push_back(record::RootKey{.t = 0.0, .position = Vec2::Zero(), .yaw = 0.0, .speed = 0.0});
   const Skeleton skeleton = MakeSkeleton(actor.body);
   const Clip clip = SynthesizeClip(actor, skeleton, world);
   PoseSampler sampler(actor, skeleton, world);

@@ -28,7 +28,7 @@ constexpr double kFootstepToleranceM = 0.01;
 struct Animated {
   scene::SceneDesc scene;
   std::shared_ptr<world::World> world;
-  sim::ActorRecord actor;
+  record::ActorRecord actor;
   Skeleton skeleton;
   Clip clip;
 };
@@ -72,7 +72,7 @@ StanceCheck CheckStances(const Animated& a, const std::vector<std::vector<Vec3>>
   StanceCheck check;
   const double fps = a.clip.fps;
   for (const char* side : {"Left", "Right"}) {
-    const sim::Foot foot = std::string(side) == "Left" ? sim::Foot::kLeft : sim::Foot::kRight;
+    const record::Foot foot = std::string(side) == "Left" ? record::Foot::kLeft : record::Foot::kRight;
     const int ankle = a.skeleton.Find(std::string(side) + "Foot");
     const int ball = a.skeleton.Find(std::string(side) + "ToeBase");
     double rest = 1e9;
@@ -81,8 +81,8 @@ StanceCheck CheckStances(const Animated& a, const std::vector<std::vector<Vec3>>
     std::vector<std::pair<double, double>> stances;
     std::vector<Vec2> centres;
     double from = 0.0;
-    Vec2 centre = foot == sim::Foot::kLeft ? a.actor.stance_left : a.actor.stance_right;
-    for (const sim::Footstep& s : a.actor.footsteps) {
+    Vec2 centre = foot == record::Foot::kLeft ? a.actor.stance_left : a.actor.stance_right;
+    for (const record::Footstep& s : a.actor.footsteps) {
       if (s.foot != foot) continue;
       stances.emplace_back(from, s.lift_s);
       centres.push_back(centre);

@@ -23,11 +23,25 @@ TEST_F(SceneCommandTest, StreetParsesBackWithValidate) {
   EXPECT_EQ(validate.out.rfind("street.json: ok (", 0), 0u) << validate.out;
 }
 
+TEST_F(SceneCommandTest, ACrowdGridIsWrittenAsASceneThatRunsAsTheBenchBuildsIt) {
+  const CliResult scene = Tauwalk({"scene", "grid-12-3-2-w20-s7"});
+  ASSERT_EQ(scene.exit_code, 0) << scene.err;
+  const nlohmann::json json = nlohmann::json::parse(scene.out);
+  EXPECT_EQ(json["name"], "grid-12-3-2-w20-s7");
+  EXPECT_EQ(json["actors"].size(), 12u);
+  EXPECT_EQ(json["obstacles"].size(), 5u);  // Three boxes and two low things.
+  // The same name gives the same file.
+  EXPECT_EQ(Tauwalk({"scene", "grid-12-3-2-w20-s7"}).out, scene.out);
+  WriteFile(work() / "grid.json", scene.out);
+  const CliResult validate = Tauwalk({"validate", "grid.json"});
+  EXPECT_EQ(validate.exit_code, 0) << validate.err;
+}
+
 TEST_F(SceneCommandTest, UnknownNameIsUsageError) {
   const CliResult result = Tauwalk({"scene", "moon"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.out, "");
-  EXPECT_NE(result.err, "");
+  EXPECT_NE(result.err.find("no built-in scene 'moon'"), std::string::npos) << result.err;
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ class AnimationMetricsTest : public ::testing::Test {
   }
 
   Skeleton skeleton_;
-  sim::ActorRecord actor_;
+  record::ActorRecord actor_;
   world::World world_;
 };
 
@@ -112,7 +112,7 @@ TEST_F(AnimationMetricsTest, RaisedFootDoesNotSkate) {
 TEST_F(AnimationMetricsTest, SwingFiguresOfANormalStep) {
   // One left swing from 0.2 s to 0.6 s (frames 12 to 36); the knee bends linearly to 40 deg at
   // 0.4 s and back, the thigh swings 20 deg forward.
-  actor_.footsteps = {Swing(sim::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7})};
+  actor_.footsteps = {Swing(record::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7})};
   Clip clip = Standing(61);
   for (int f = 12; f <= 36; ++f) {
     const double knee = 40.0 * (1.0 - std::abs(f - 24) / 12.0);
@@ -128,7 +128,7 @@ TEST_F(AnimationMetricsTest, SwingFiguresOfANormalStep) {
 }
 
 TEST_F(AnimationMetricsTest, MinimumToeClearanceIsTheLowestToePointInMidSwing) {
-  actor_.footsteps = {Swing(sim::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7})};
+  actor_.footsteps = {Swing(record::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7})};
   Clip clip = Standing(61);
   for (int f = 18; f <= 30; ++f) clip.frames[f].root_position.y() += 0.02;
   clip.frames[24].root_position.y() -= 0.005;  // the lowest moment: 1.5 cm
@@ -138,7 +138,7 @@ TEST_F(AnimationMetricsTest, MinimumToeClearanceIsTheLowestToePointInMidSwing) {
 
 TEST_F(AnimationMetricsTest, KneeLoadingPeakIsInTheFirstPartOfStance) {
   // Left lands at 0.6 s; its stance runs to the clip's end at 1 s, so loading is 0.6 to 0.66 s.
-  actor_.footsteps = {Swing(sim::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7})};
+  actor_.footsteps = {Swing(record::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7})};
   Clip clip = Standing(61);
   for (int f = 37; f <= 39; ++f) Rotate(clip, f, "LeftLeg", AboutX(15.0));
   Rotate(clip, 50, "LeftLeg", AboutX(25.0));  // later in stance: not loading
@@ -147,7 +147,7 @@ TEST_F(AnimationMetricsTest, KneeLoadingPeakIsInTheFirstPartOfStance) {
 }
 
 TEST_F(AnimationMetricsTest, PlantarflexionAtToeOffIsRelativeToRest) {
-  actor_.footsteps = {Swing(sim::Foot::kLeft, 0.5, 0.9, {0.0875, 0.0}, {0.0875, 0.7})};
+  actor_.footsteps = {Swing(record::Foot::kLeft, 0.5, 0.9, {0.0875, 0.0}, {0.0875, 0.7})};
   Clip clip = Standing(61);
   Rotate(clip, 30, "LeftFoot", AboutX(20.0));  // toes down at lift-off
   const AnimationMetrics m = MeasureAnimation(skeleton_, clip, actor_, world_);
@@ -155,7 +155,7 @@ TEST_F(AnimationMetricsTest, PlantarflexionAtToeOffIsRelativeToRest) {
 }
 
 TEST_F(AnimationMetricsTest, CrossingSwingsAreNotNormalSteps) {
-  sim::Footstep step = Swing(sim::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7});
+  record::Footstep step = Swing(record::Foot::kLeft, 0.2, 0.6, {0.0875, 0.0}, {0.0875, 0.7});
   step.crossing = true;
   actor_.footsteps = {step};
   EXPECT_EQ(MeasureAnimation(skeleton_, Standing(61), actor_, world_).normal_steps, 0);
@@ -180,9 +180,9 @@ TEST_F(AnimationMetricsTest, StanceAndDoubleSupportFromPosedContacts) {
 TEST_F(AnimationMetricsTest, CrossingClearanceFromThePosedFoot) {
   // A 5 cm box under the left foot; the body is 20 cm up through the left swing over it.
   world_ = MakeWorld({testing::BoxObstacle("brick", {0.0875, 0.1}, {0.1, 0.3}, 0.05)});
-  actor_.footsteps = {Swing(sim::Foot::kLeft, 0.2, 0.6, {0.0875, -0.3}, {0.0875, 0.4}),
-                      Swing(sim::Foot::kRight, 0.8, 1.0, {-0.0875, -0.3}, {-0.0875, 0.4})};
-  sim::Crossing crossing;
+  actor_.footsteps = {Swing(record::Foot::kLeft, 0.2, 0.6, {0.0875, -0.3}, {0.0875, 0.4}),
+                      Swing(record::Foot::kRight, 0.8, 1.0, {-0.0875, -0.3}, {-0.0875, 0.4})};
+  record::Crossing crossing;
   crossing.obstacle = world_.Find("brick");
   crossing.lead_step = 0;
   crossing.trail_step = 1;

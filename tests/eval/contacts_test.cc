@@ -9,7 +9,7 @@
 namespace tauwalk::eval {
 namespace {
 
-using sim::Foot;
+using record::Foot;
 using testing::BoxObstacle;
 using testing::CylinderObstacle;
 using testing::Key;
@@ -25,7 +25,7 @@ constexpr double kHalfWidth = testing::kAdultHalfWidthM;
 TEST(Contacts, FootLandingOnBoxEdge) {
   // Box x in [0.9, 1.1]; the left foot lands centred at x = 0.8, its toe reaching 0.93965.
   const world::World world = MakeWorld({BoxObstacle("box", {1.0, 0.0}, {0.2, 0.2}, 0.1)});
-  sim::ActorRecord a = MakeActor("walker", {-0.6, 0.0}, {-0.6, 0.2});
+  record::ActorRecord a = MakeActor("walker", {-0.6, 0.0}, {-0.6, 0.2});
   a.footsteps = {Swing(Foot::kLeft, 1.0, 1.4, {-0.6, 0.0}, {0.8, 0.0})};
   a.root = {Key(0.0, {-0.6, 0.1}, 0.0), Key(2.0, {-0.6, 0.1}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -47,7 +47,7 @@ TEST(Contacts, CanSmallerThanFootUnderItIsFound) {
   // A 2 cm can between the foot's centre and toe: no corner, edge midpoint or centre of the foot is
   // on it, but its centre is under the foot, 0.02 m inside its own footprint.
   const world::World world = MakeWorld({CylinderObstacle("can", {0.065, 0.0}, 0.02, 0.05)});
-  sim::ActorRecord a = MakeActor("walker", {0.0, 0.0}, {0.0, 0.2});
+  record::ActorRecord a = MakeActor("walker", {0.0, 0.0}, {0.0, 0.2});
   a.root = {Key(0.5, {0.0, 0.1}, 0.0), Key(1.0, {0.0, 0.1}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
   ASSERT_EQ(m.contacts.size(), 1u);
@@ -59,7 +59,7 @@ TEST(Contacts, CanSmallerThanFootUnderItIsFound) {
 TEST(Contacts, StandingOnBoxWithBothFeetIsOneEpisode) {
   // A 1 m mat-like box; both stance feet (z = -/+0.05) stand on it for the whole record.
   const world::World world = MakeWorld({BoxObstacle("mat", {0.0, 0.0}, {1.0, 1.0}, 0.05)});
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, 0.0), Key(1.0, {0.0, 0.0}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
   ASSERT_EQ(m.contacts.size(), 1u);
@@ -71,19 +71,19 @@ TEST(Contacts, StandingOnBoxWithBothFeetIsOneEpisode) {
 
 // A root walking +X at 1 m/s along z = 0 from t = 0; a lamp post (r 0.08) centred 0.18 m to the
 // side, so its edge passes 0.1 m from the root at x = 2.
-sim::ActorRecord PastLampPost() {
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+record::ActorRecord PastLampPost() {
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, 1.0), Key(4.0, {4.0, 0.0}, 0.0)};
   a.time_s = 4.0;
-  sim::Decision d;
-  d.action = sim::Action::kWalkAround;
+  record::Decision d;
+  d.action = record::Action::kWalkAround;
   a.decisions = {d};
   return a;
 }
 
 TEST(Contacts, RootPassingLampPostTouchesBody) {
   const world::World world = MakeWorld({CylinderObstacle("post", {2.0, 0.18}, 0.08, 3.5)});
-  sim::ActorRecord a = PastLampPost();
+  record::ActorRecord a = PastLampPost();
   a.decisions[0].obstacle = world.Find("post");
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
   ASSERT_EQ(m.contacts.size(), 1u);
@@ -100,7 +100,7 @@ TEST(Contacts, RootPassingLampPostTouchesBody) {
 TEST(Contacts, BodyPassingPostTwiceIsTwoEpisodes) {
   // Past the post to x = 4, a second's pause turning round, and back: heading -X from t = 5.
   const world::World world = MakeWorld({CylinderObstacle("post", {2.0, 0.18}, 0.08, 3.5)});
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, 1.0), Key(4.0, {4.0, 0.0}, 0.0), Key(5.0, {4.0, 0.0}, 1.0, kPi),
             Key(9.0, {0.0, 0.0}, 0.0, kPi)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -114,7 +114,7 @@ TEST(Contacts, BodyPassingPostTwiceIsTwoEpisodes) {
 TEST(Contacts, KneeHighObstacleNeverTouchesBody) {
   // A 0.4 m box right on the root path is a matter for the feet, not the body.
   const world::World world = MakeWorld({BoxObstacle("crate", {2.0, 1.0}, {0.3, 0.3}, 0.4)});
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 1.0}, 1.0), Key(4.0, {4.0, 1.0}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
   EXPECT_TRUE(m.contacts.empty());
@@ -122,7 +122,7 @@ TEST(Contacts, KneeHighObstacleNeverTouchesBody) {
 
 TEST(Contacts, UnknownWalkAroundObstacleIsIgnored) {
   const world::World world = MakeWorld({CylinderObstacle("post", {2.0, 0.18}, 0.08, 3.5)});
-  sim::ActorRecord a = PastLampPost();  // its decision names no obstacle
+  record::ActorRecord a = PastLampPost();  // its decision names no obstacle
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
   EXPECT_EQ(m.walk_arounds, 1);
   EXPECT_EQ(m.walk_around_min_side_clearance_m, 0.0);

@@ -9,7 +9,7 @@
 namespace tauwalk::eval {
 namespace {
 
-using sim::Foot;
+using record::Foot;
 using testing::BoxObstacle;
 using testing::CylinderObstacle;
 using testing::Key;
@@ -28,8 +28,8 @@ double SmoothStep(double x) { return x * x * (3.0 - 2.0 * x); }
 // A kerb-like box 0.1 m deep (x), 1 m wide (z), 0.15 m high at the origin, crossed left foot first.
 //   lead (left) -1.28 -> 0.32 over x in [-0.05, 0.05]: chord middle 1.28 m into a 1.6 m swing =
 //   0.80; trail (right) -0.56 -> 1.04: 0.56 / 1.6 = 0.35.
-sim::ActorRecord BoxCrossing() {
-  sim::ActorRecord a = MakeActor("walker", {-2.0, -0.05}, {-2.0, 0.05});
+record::ActorRecord BoxCrossing() {
+  record::ActorRecord a = MakeActor("walker", {-2.0, -0.05}, {-2.0, 0.05});
   a.goal = {1.76, 0.0};
   a.footsteps = {
       Swing(Foot::kRight, 0.0, 0.4, {-2.0, 0.05}, {-0.56, 0.05}),
@@ -42,7 +42,7 @@ sim::ActorRecord BoxCrossing() {
   a.root = {Key(0.0, {-2.0, 0.0}, 1.2533), Key(3.0, {1.76, 0.0}, 0.0)};
   a.time_s = 3.0;
   // What the planner claims; the metrics must measure, not copy this.
-  sim::Crossing claimed;
+  record::Crossing claimed;
   claimed.lead_step = 0;
   claimed.lead_fraction = 0.5;
   claimed.lead_clearance_m = 1.0;
@@ -82,7 +82,7 @@ TEST(Crossings, BoxCrossingFractionsAndClearancesFromFootsteps) {
 TEST(Crossings, LowSwingOverCanIsCrossingWithNegativeClearance) {
   // A can (r 0.035, 0.12 m) under a normal swing -0.7 -> 0.7 with a 0.05 m apex at mid-swing.
   const world::World world = MakeWorld({CylinderObstacle("can", {0.0, 0.0}, 0.035, 0.12)});
-  sim::ActorRecord a = MakeActor("walker", {-0.7, 0.0}, {-0.35, 0.1});
+  record::ActorRecord a = MakeActor("walker", {-0.7, 0.0}, {-0.35, 0.1});
   a.footsteps = {Swing(Foot::kLeft, 1.0, 1.4, {-0.7, 0.0}, {0.7, 0.0}, 0.05)};
   a.root = {Key(0.0, {-0.5, 0.05}, 0.5), Key(1.4, {0.2, 0.05}, 0.0)};
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -108,7 +108,7 @@ TEST(Crossings, LowSwingOverCanIsCrossingWithNegativeClearance) {
 TEST(Crossings, SwingOverLampPostIsContactNotCrossing) {
   // A lamp post is far above the knee: a swing line over it walks into it.
   const world::World world = MakeWorld({CylinderObstacle("post", {0.0, 0.3}, 0.08, 3.5)});
-  sim::ActorRecord a = MakeActor("walker", {-0.7, 0.3}, {-0.7, 0.4});
+  record::ActorRecord a = MakeActor("walker", {-0.7, 0.3}, {-0.7, 0.4});
   a.footsteps = {Swing(Foot::kLeft, 1.0, 1.4, {-0.7, 0.3}, {0.7, 0.3}, 0.05)};
   a.root = {Key(0.0, {-0.7, -1.0}, 0.0), Key(1.4, {-0.7, -1.0}, 0.0)};  // body far away
   const ActorMetrics m = Evaluate(world, MakeRun({a})).actors[0];
@@ -123,13 +123,13 @@ TEST(Crossings, SwingOverLampPostIsContactNotCrossing) {
 // Landings along +X with feet 0.1 m apart, the lead swing crossing a box at x = `box_x`. `advances`
 // are the forward advances between consecutive landings before the lead swing.
 struct ApproachCase {
-  sim::ActorRecord actor;
+  record::ActorRecord actor;
   double box_x = 0.0;
 };
 
 ApproachCase Approach(double nominal, const std::vector<double>& advances) {
   ApproachCase out;
-  sim::ActorRecord& a = out.actor;
+  record::ActorRecord& a = out.actor;
   a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.body.step_length = nominal;
   Vec2 last[2] = {a.stance_left, a.stance_right};
@@ -183,7 +183,7 @@ TEST(Crossings, ObstaclesAreReportedInIdOrder) {
   // Two kerbs, the second in the scene crossed first.
   const world::World world = MakeWorld({BoxObstacle("far", {2.0, 0.0}, {0.1, 1.0}, 0.1),
                                         BoxObstacle("near", {0.0, 0.0}, {0.1, 1.0}, 0.1)});
-  sim::ActorRecord a = MakeActor("walker", {-1.0, -0.05}, {-1.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {-1.0, -0.05}, {-1.0, 0.05});
   a.footsteps = {Swing(Foot::kLeft, 0.0, 0.5, {-1.0, -0.05}, {0.5, -0.05}, 0.3),
                  Swing(Foot::kRight, 0.6, 1.1, {-1.0, 0.05}, {1.2, 0.05}, 0.3),
                  Swing(Foot::kLeft, 1.2, 1.7, {0.5, -0.05}, {2.5, -0.05}, 0.3)};

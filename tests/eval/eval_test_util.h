@@ -10,7 +10,7 @@
 #include "tauwalk/body/body.h"
 #include "tauwalk/core/vec.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::eval::testing {
@@ -33,9 +33,9 @@ inline world::World MakeWorld(std::vector<scene::ObstacleDesc> obstacles) {
 }
 
 // A swing heading along +X (yaw 0) unless told otherwise; a normal swing peaks at mid-swing.
-inline sim::Footstep Swing(sim::Foot foot, double lift_s, double land_s, Vec2 from, Vec2 to,
+inline record::Footstep Swing(record::Foot foot, double lift_s, double land_s, Vec2 from, Vec2 to,
                            double apex_m = 0.02) {
-  sim::Footstep s;
+  record::Footstep s;
   s.foot = foot;
   s.lift_s = lift_s;
   s.land_s = land_s;
@@ -45,19 +45,19 @@ inline sim::Footstep Swing(sim::Foot foot, double lift_s, double land_s, Vec2 fr
   return s;
 }
 
-inline sim::Footstep Raised(sim::Footstep s, double hold_begin, double hold_end) {
+inline record::Footstep Raised(record::Footstep s, double hold_begin, double hold_end) {
   s.hold_begin = hold_begin;
   s.hold_end = hold_end;
   s.crossing = true;
   return s;
 }
 
-inline sim::RootKey Key(double t, Vec2 position, double speed, double yaw = 0.0) {
-  return sim::RootKey{t, position, yaw, speed};
+inline record::RootKey Key(double t, Vec2 position, double speed, double yaw = 0.0) {
+  return record::RootKey{t, position, yaw, speed};
 }
 
-inline sim::ActorRecord MakeActor(std::string name, Vec2 stance_left, Vec2 stance_right) {
-  sim::ActorRecord a;
+inline record::ActorRecord MakeActor(std::string name, Vec2 stance_left, Vec2 stance_right) {
+  record::ActorRecord a;
   a.name = std::move(name);
   a.body = AdultBody();
   a.stance_left = stance_left;
@@ -65,8 +65,8 @@ inline sim::ActorRecord MakeActor(std::string name, Vec2 stance_left, Vec2 stanc
   return a;
 }
 
-inline sim::RunRecord MakeRun(std::vector<sim::ActorRecord> actors) {
-  sim::RunRecord run;
+inline record::RunRecord MakeRun(std::vector<record::ActorRecord> actors) {
+  record::RunRecord run;
   run.scene_name = "eval_test";
   run.dt_s = 1.0 / 60.0;
   run.actors = std::move(actors);

@@ -10,7 +10,7 @@
 namespace tauwalk::eval {
 namespace {
 
-using sim::Foot;
+using record::Foot;
 using testing::Key;
 using testing::MakeActor;
 using testing::MakeRun;
@@ -27,8 +27,8 @@ constexpr double kHalfStepWidthM = 0.05;
 const std::vector<double> kLandingX = {0.35, 1.05, 1.75, 2.45, 3.20, 3.85, 4.55, 5.27, 5.62, 5.62};
 
 // Step k lands at 0.5 (k + 1) s, left on even k (z = -0.05, the left of +X is -Z), right on odd k.
-sim::ActorRecord StraightWalk() {
-  sim::ActorRecord a = MakeActor("walker", {0.0, -kHalfStepWidthM}, {0.0, kHalfStepWidthM});
+record::ActorRecord StraightWalk() {
+  record::ActorRecord a = MakeActor("walker", {0.0, -kHalfStepWidthM}, {0.0, kHalfStepWidthM});
   a.goal = {5.62, 0.0};
   Vec2 last[2] = {a.stance_left, a.stance_right};
   for (int k = 0; k < static_cast<int>(kLandingX.size()); ++k) {
@@ -49,14 +49,14 @@ sim::ActorRecord StraightWalk() {
 }
 
 // The same walk turned by `yaw` about the origin, feet and root heading with it.
-sim::ActorRecord Turned(sim::ActorRecord a, double yaw) {
-  for (sim::Footstep& s : a.footsteps) {
+record::ActorRecord Turned(record::ActorRecord a, double yaw) {
+  for (record::Footstep& s : a.footsteps) {
     s.from = RotateByYaw(s.from, yaw);
     s.to = RotateByYaw(s.to, yaw);
     s.from_yaw += yaw;
     s.to_yaw += yaw;
   }
-  for (sim::RootKey& k : a.root) {
+  for (record::RootKey& k : a.root) {
     k.position = RotateByYaw(k.position, yaw);
     k.yaw += yaw;
   }
@@ -111,7 +111,7 @@ TEST(GaitFigures, DoNotDependOnHeading) {
 
 TEST(GaitFigures, ShortWalkUsesEveryStep) {
   // Three steps have no steady ones: both advances (0.7 and 0.35) count.
-  sim::ActorRecord a = MakeActor("short", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("short", {0.0, -0.05}, {0.0, 0.05});
   a.footsteps = {Swing(Foot::kLeft, 0.0, 0.4, {0.0, -0.05}, {0.35, -0.05}),
                  Swing(Foot::kRight, 0.5, 0.9, {0.0, 0.05}, {1.05, 0.05}),
                  Swing(Foot::kLeft, 1.0, 1.4, {0.35, -0.05}, {1.05, -0.05})};
@@ -124,7 +124,7 @@ TEST(GaitFigures, ShortWalkUsesEveryStep) {
 }
 
 TEST(GaitFigures, EmptyRecordGivesZeros) {
-  sim::ActorRecord a = MakeActor("idle", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("idle", {0.0, -0.05}, {0.0, 0.05});
   a.goal = {3.0, 4.0};
   const RunMetrics metrics = Evaluate(MakeWorld({}), MakeRun({a}));
   const ActorMetrics& m = metrics.actors[0];

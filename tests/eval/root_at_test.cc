@@ -1,4 +1,4 @@
-// sim::RootAt, which the metrics sample for body contacts and side clearances: straight between
+// record::RootAt, which the metrics sample for body contacts and side clearances: straight between
 // keys of one heading, a circular arc between keys whose headings differ.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "eval/eval_test_util.h"
 #include "tauwalk/eval/metrics.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 
 namespace tauwalk::eval {
 namespace {
@@ -17,9 +17,9 @@ using testing::MakeActor;
 constexpr double kTol = 1e-12;
 
 TEST(RootAt, StraightBetweenKeysOfOneHeading) {
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(1.0, {0.0, 0.0}, 1.5), Key(3.0, {3.0, 0.0}, 0.0)};
-  const sim::RootKey mid = sim::RootAt(a, 2.0);
+  const record::RootKey mid = record::RootAt(a, 2.0);
   EXPECT_NEAR(mid.position.x(), 1.5, kTol);
   EXPECT_NEAR(mid.position.y(), 0.0, kTol);
   EXPECT_NEAR(mid.speed, 1.5, kTol);
@@ -28,28 +28,28 @@ TEST(RootAt, StraightBetweenKeysOfOneHeading) {
 
 TEST(RootAt, QuarterTurnIsACircularArc) {
   // Radius 1 m: speed pi/2 m/s turning 90 degrees (toward -Z) in 1 s.
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, kPi / 2), Key(1.0, {1.0, -1.0}, 0.0, kPi / 2)};
-  const sim::RootKey half = sim::RootAt(a, 0.5);
+  const record::RootKey half = record::RootAt(a, 0.5);
   EXPECT_NEAR(half.yaw, kPi / 4, kTol);
   // On the circle of centre (0, -1): (sin 45, cos 45 - 1).
   EXPECT_NEAR(half.position.x(), std::sqrt(0.5), kTol);
   EXPECT_NEAR(half.position.y(), std::sqrt(0.5) - 1.0, kTol);
-  const sim::RootKey almost = sim::RootAt(a, 1.0 - 1e-9);
+  const record::RootKey almost = record::RootAt(a, 1.0 - 1e-9);
   EXPECT_NEAR(almost.position.x(), 1.0, 1e-8);
   EXPECT_NEAR(almost.position.y(), -1.0, 1e-8);
 }
 
 TEST(RootAt, ClampsToTheRecordedSpan) {
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(1.0, {0.0, 0.0}, 1.0), Key(2.0, {1.0, 0.0}, 0.0)};
-  EXPECT_NEAR(sim::RootAt(a, -5.0).position.x(), 0.0, kTol);
-  EXPECT_NEAR(sim::RootAt(a, 50.0).position.x(), 1.0, kTol);
+  EXPECT_NEAR(record::RootAt(a, -5.0).position.x(), 0.0, kTol);
+  EXPECT_NEAR(record::RootAt(a, 50.0).position.x(), 1.0, kTol);
 }
 
 TEST(RootAt, PathLengthOfAnArcIsSpeedTimesTime) {
   // The metrics' distance is key speed x duration: a quarter circle of radius 1 m is pi/2 m.
-  sim::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
+  record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, kPi / 2), Key(1.0, {1.0, -1.0}, 0.0, kPi / 2)};
   const RunMetrics m = Evaluate(testing::MakeWorld({}), testing::MakeRun({a}));
   EXPECT_NEAR(m.actors[0].gait.distance_m, kPi / 2, kTol);

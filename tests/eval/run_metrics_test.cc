@@ -12,7 +12,7 @@
 namespace tauwalk::eval {
 namespace {
 
-using sim::Foot;
+using record::Foot;
 using testing::BoxObstacle;
 using testing::CylinderObstacle;
 using testing::Key;
@@ -60,28 +60,28 @@ world::World TwoObstacleWorld() {
 }
 
 // Steps over the kerb: lead fraction 0.8 with 0.15 m clearance, trail 0.35 with 0.12 m.
-sim::ActorRecord Stepper(const world::World& world) {
-  sim::ActorRecord a = MakeActor("stepper", {-1.28, -0.05}, {-0.56, 0.05});
+record::ActorRecord Stepper(const world::World& world) {
+  record::ActorRecord a = MakeActor("stepper", {-1.28, -0.05}, {-0.56, 0.05});
   a.footsteps = {
       Raised(Swing(Foot::kLeft, 1.0, 1.5, {-1.28, -0.05}, {0.32, -0.05}, 0.30), 0.6, 0.95),
       Raised(Swing(Foot::kRight, 1.6, 2.1, {-0.56, 0.05}, {1.04, 0.05}, 0.27), 0.2, 0.5)};
   a.root = {Key(0.0, {-1.0, 0.0}, 0.5), Key(2.1, {0.05, 0.0}, 0.0)};
   a.reached_goal = true;
-  sim::Decision d;
+  record::Decision d;
   d.obstacle = world.Find("kerb");
-  d.action = sim::Action::kStepOver;
+  d.action = record::Action::kStepOver;
   a.decisions = {d};
   return a;
 }
 
 // Steps over the kerb with a single swing (lead 0.5, clearance 0.10 m), then brushes the post.
-sim::ActorRecord Brusher(const world::World& world) {
-  sim::ActorRecord a = MakeActor("brusher", {-0.8, -0.05}, {-0.8, 0.05});
+record::ActorRecord Brusher(const world::World& world) {
+  record::ActorRecord a = MakeActor("brusher", {-0.8, -0.05}, {-0.8, 0.05});
   a.footsteps = {Raised(Swing(Foot::kLeft, 0.0, 0.5, {-0.8, -0.05}, {0.8, -0.05}, 0.25), 0.2, 0.8)};
   a.root = {Key(0.0, {8.0, 0.0}, 1.0), Key(4.0, {12.0, 0.0}, 0.0)};
-  sim::Decision d;
+  record::Decision d;
   d.obstacle = world.Find("post");
-  d.action = sim::Action::kWalkAround;
+  d.action = record::Action::kWalkAround;
   a.decisions = {d};
   return a;
 }
@@ -143,7 +143,7 @@ std::string Fingerprint(const RunMetrics& r) {
 
 TEST(RunMetrics, SameInputSameOutput) {
   const world::World world = TwoObstacleWorld();
-  const sim::RunRecord run = MakeRun({Stepper(world), Brusher(world)});
+  const record::RunRecord run = MakeRun({Stepper(world), Brusher(world)});
   const std::string first = Fingerprint(Evaluate(world, run));
   EXPECT_EQ(Fingerprint(Evaluate(world, run)), first);
 }

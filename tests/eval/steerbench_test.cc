@@ -31,16 +31,16 @@ constexpr double kStepOverLimitM = 0.4 * kLegLength;
 constexpr double kYawPlusZ = -kPi / 2.0;
 
 // Along +X from `from` at `speed` for `duration`, starting at `t0`, goal at the end of the walk.
-sim::ActorRecord StraightWalk(const char* name, Vec2 from, double speed, double duration,
+record::ActorRecord StraightWalk(const char* name, Vec2 from, double speed, double duration,
                               double t0 = 0.0, double yaw = 0.0) {
-  sim::ActorRecord a = MakeActor(name, from, from);
+  record::ActorRecord a = MakeActor(name, from, from);
   const Vec2 to = from + speed * duration * YawToDirection(yaw);
   a.root = {Key(t0, from, speed, yaw), Key(t0 + duration, to, 0.0, yaw)};
   a.goal = to;
   a.start_time_s = t0;
   a.time_s = t0 + duration;
   a.reached_goal = true;
-  a.end_reason = sim::EndReason::kReachedGoal;
+  a.end_reason = record::EndReason::kReachedGoal;
   return a;
 }
 
@@ -94,7 +94,7 @@ TEST(SteerBench, QuarterCircleTurnsNinetyDegreesAlongChords) {
   // 1 m/s for 2 s while the heading turns 90 deg: an arc of radius 4 / pi, sampled as 40 chords of
   // pi / 80 each.
   const world::World world = MakeWorld({});
-  sim::ActorRecord a = MakeActor("w", {0, 0}, {0, 0});
+  record::ActorRecord a = MakeActor("w", {0, 0}, {0, 0});
   const double radius = 2.0 / (kPi / 2.0);
   a.root = {Key(0.0, {0, 0}, 1.0, 0.0), Key(2.0, {radius, -radius}, 0.0, kPi / 2.0)};
   a.goal = {radius, -radius};
@@ -147,7 +147,7 @@ TEST(SteerBench, OnlyObstaclesAtOrAboveTheStepOverLimitCount) {
   const world::World world =
       MakeWorld({BoxObstacle("low", {3, 0}, {0.2, 1}, kStepOverLimitM - 0.01),
                  BoxObstacle("high", {6, 0}, {0.2, 1}, kStepOverLimitM + 0.01)});
-  const sim::RunRecord run = MakeRun({StraightWalk("w", {0, 0}, 1.0, 10)});
+  const record::RunRecord run = MakeRun({StraightWalk("w", {0, 0}, 1.0, 10)});
   const SteerBenchScores s = ScoreSteerBench(world, run);
   EXPECT_DOUBLE_EQ(s.max_height_over_leg, 0.4);
   ASSERT_EQ(s.actors[0].collision_events.size(), 1u);
@@ -162,7 +162,7 @@ TEST(SteerBench, PostBrushedTwiceIsTwoCollisions) {
   // The same post met again after leaving it is a new unique collision, as in SteerLib: two walks
   // past it, joined by a stand well away from it.
   const world::World world = MakeWorld({CylinderObstacle("post", {2, 0.3}, 0.1, 3.0)});
-  sim::ActorRecord a = MakeActor("w", {0, 0}, {0, 0});
+  record::ActorRecord a = MakeActor("w", {0, 0}, {0, 0});
   // Out along +X, a turn on the spot at (4, 0) (speed 0 while the heading turns), back along -X.
   a.root = {Key(0.0, {0, 0}, 1.0), Key(4.0, {4, 0}, 0.0), Key(5.0, {4, 0}, 1.0, kPi),
             Key(9.0, {0, 0}, 0.0, kPi)};
@@ -223,11 +223,11 @@ TEST(SteerBench, Composite02OfHandMadeRun) {
   // "w": 1 m/s for 2 s, then 2 m/s for 1 s, brushing a 2 m post at x = 1 (root 0.2 m from its
   // edge). "s": stands for 3 s.
   const world::World world = MakeWorld({CylinderObstacle("post", {1, 0.3}, 0.1, 2.0)});
-  sim::ActorRecord w = MakeActor("w", {0, 0}, {0, 0});
+  record::ActorRecord w = MakeActor("w", {0, 0}, {0, 0});
   w.root = {Key(0.0, {0, 0}, 1.0), Key(2.0, {2, 0}, 2.0), Key(3.0, {4, 0}, 0.0)};
   w.goal = {4, 0};
   w.time_s = 3.0;
-  sim::ActorRecord st = MakeActor("s", {0, 5}, {0, 5});
+  record::ActorRecord st = MakeActor("s", {0, 5}, {0, 5});
   st.root = {Key(0.0, {0, 5}, 0.0), Key(3.0, {0, 5}, 0.0)};
   st.goal = {0, 5};
   st.time_s = 3.0;
@@ -264,7 +264,7 @@ TEST(SteerBench, Composite02OfHandMadeRun) {
 
 TEST(SteerBench, LengthRatioUsesShortestPathWhenGivenElseStraightLineViaWaypoints) {
   const world::World world = MakeWorld({});
-  const sim::RunRecord run =
+  const record::RunRecord run =
       MakeRun({StraightWalk("a", {0, 0}, 1.2, 10), StraightWalk("b", {0, 5}, 1.2, 10),
                StraightWalk("c", {0, 9}, 1.2, 10)});
   // "a": navigation says 15 m; "b": a waypoint at (6, 8), 3 m off the line; "c": no route at all.
@@ -301,7 +301,7 @@ TEST(SteerBench, EmptyRunScoresZero) {
 }
 
 TEST(SteerBench, ActorWithoutRootPathScoresZero) {
-  sim::ActorRecord a = MakeActor("w", {0, 0}, {0, 0.2});
+  record::ActorRecord a = MakeActor("w", {0, 0}, {0, 0.2});
   a.goal = {3, 0.1};
   const SteerBenchActorScore s = ScoreSteerBench(MakeWorld({}), MakeRun({a})).actors[0];
   EXPECT_EQ(s.time_s, 0.0);

@@ -14,8 +14,8 @@ world::Obstacle Rail(double x, double depth, double height) {
                              ObstacleId(0));
 }
 
-sim::Footstep Swing(double from, double to, double apex, double hold_begin, double hold_end) {
-  sim::Footstep s;
+record::Footstep Swing(double from, double to, double apex, double hold_begin, double hold_end) {
+  record::Footstep s;
   s.from = {from, 0.05};
   s.to = {to, 0.05};
   s.apex_m = apex;
@@ -25,7 +25,7 @@ sim::Footstep Swing(double from, double to, double apex, double hold_begin, doub
 }
 
 TEST(SwingTest, SoleRisesHoldsAndFallsContinuously) {
-  const sim::Footstep s = Swing(0.0, 1.5, 0.4, 0.3, 0.6);
+  const record::Footstep s = Swing(0.0, 1.5, 0.4, 0.3, 0.6);
   EXPECT_EQ(SoleHeightAt(s, 0.0), 0.0);
   EXPECT_EQ(SoleHeightAt(s, 1.0), 0.0);
   EXPECT_NEAR(SoleHeightAt(s, 0.3), 0.4, kTolerance);
@@ -40,7 +40,7 @@ TEST(SwingTest, SoleRisesHoldsAndFallsContinuously) {
 }
 
 TEST(SwingTest, NormalSwingPeaksAtMidSwing) {
-  const sim::Footstep s = Swing(0.0, 1.4, 0.02, 0.5, 0.5);
+  const record::Footstep s = Swing(0.0, 1.4, 0.02, 0.5, 0.5);
   EXPECT_NEAR(SoleHeightAt(s, 0.5), 0.02, kTolerance);
   EXPECT_LT(SoleHeightAt(s, 0.25), 0.02);
 }
@@ -56,7 +56,7 @@ TEST(SwingTest, CrossingFractionIsTheMiddleOfTheChord) {
 TEST(SwingTest, ClearanceIsTheLowestSoleOverTheObstacle) {
   const body::Body b = body::MakeBody(1.75, 1.35).value();
   const world::Obstacle rail = Rail(1.28, 0.06, 0.3);
-  sim::Footstep s = Swing(0.0, 1.6, 0.45, 0.0, 0.0);
+  record::Footstep s = Swing(0.0, 1.6, 0.45, 0.0, 0.0);
   const std::optional<world::Interval> over = FootOverInterval(rail, s, b);
   ASSERT_TRUE(over.has_value());
   // The foot is over the rail from when its toe reaches the near edge to when its heel leaves the

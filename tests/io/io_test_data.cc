@@ -40,9 +40,9 @@ scene::SceneDesc MakeTestScene() {
 
 namespace {
 
-sim::Footstep Step(sim::Foot foot, double lift, double land, Vec2 from, Vec2 to, double apex,
+record::Footstep Step(record::Foot foot, double lift, double land, Vec2 from, Vec2 to, double apex,
                    bool crossing) {
-  sim::Footstep step;
+  record::Footstep step;
   step.foot = foot;
   step.lift_s = lift;
   step.land_s = land;
@@ -69,60 +69,60 @@ body::Body WalkerBody() {
 
 }  // namespace
 
-sim::RunRecord MakeTestRun(const world::World& world) {
-  sim::RunRecord run;
+record::RunRecord MakeTestRun(const world::World& world) {
+  record::RunRecord run;
   run.scene_name = "kerbside-test";
   run.dt_s = 1.0 / 60.0;
 
-  sim::ActorRecord walker;
+  record::ActorRecord walker;
   walker.id = ActorId(0);
   walker.name = "walker";
   walker.body = WalkerBody();
   walker.goal = {25.0, 0.0};
   walker.footsteps = {
-      Step(sim::Foot::kLeft, 0.0, 0.43, {0.0, 0.05}, {0.72, 0.05}, 0.019, false),
-      Step(sim::Foot::kRight, 0.5, 0.93, {0.0, -0.05}, {1.44, -0.05}, 0.2667, true),
-      Step(sim::Foot::kLeft, 1.0, 1.43, {0.72, 0.05}, {2.16, 0.05}, 0.2391, true),
-      Step(sim::Foot::kRight, 1.5, 1.9300000004, {1.44, -0.05}, {2.8800000001, -0.05}, 0.45, true),
+      Step(record::Foot::kLeft, 0.0, 0.43, {0.0, 0.05}, {0.72, 0.05}, 0.019, false),
+      Step(record::Foot::kRight, 0.5, 0.93, {0.0, -0.05}, {1.44, -0.05}, 0.2667, true),
+      Step(record::Foot::kLeft, 1.0, 1.43, {0.72, 0.05}, {2.16, 0.05}, 0.2391, true),
+      Step(record::Foot::kRight, 1.5, 1.9300000004, {1.44, -0.05}, {2.8800000001, -0.05}, 0.45, true),
   };
-  sim::Decision can;
+  record::Decision can;
   can.obstacle = world.Find("can");
   can.t_s = 4.1234567;
   can.tau_s = 1.0;
   can.height_over_eye = 0.0732600732;
   can.height_over_leg = 0.12 / 0.9275;  // 0.129380...
   can.depth_over_step = 0.07 / 0.72625;
-  can.action = sim::Action::kStepOver;
+  can.action = record::Action::kStepOver;
   can.reason = "0.13 L < 0.40 L";
-  sim::Decision post;
+  record::Decision post;
   post.obstacle = world.Find("post");
   post.t_s = 2.0;
   post.tau_s = 2.9;
   post.height_over_leg = 3.5 / 0.9275;
   post.depth_over_step = 0.16 / 0.72625;
-  post.action = sim::Action::kWalkAround;
+  post.action = record::Action::kWalkAround;
   post.reason = "3.77 L >= 0.40 L";
   walker.decisions = {post, can};
   // What the planner meant; the trace must report the measured figures instead.
-  sim::Crossing planned;
+  record::Crossing planned;
   planned.obstacle = world.Find("can");
-  planned.lead = sim::Foot::kLeft;
+  planned.lead = record::Foot::kLeft;
   planned.lead_step = 0;
   planned.trail_step = 1;
   planned.lead_fraction = 0.5;
   planned.trail_fraction = 0.5;
   walker.crossings = {planned};
   walker.reached_goal = true;
-  walker.end_reason = sim::EndReason::kReachedGoal;
+  walker.end_reason = record::EndReason::kReachedGoal;
   walker.time_s = 19.4000004;
 
-  sim::ActorRecord stander;
+  record::ActorRecord stander;
   stander.id = ActorId(1);
   stander.name = "stander";
   stander.body = WalkerBody();
   stander.goal = {25.0, 5.0};
   stander.reached_goal = false;
-  stander.end_reason = sim::EndReason::kTimeLimit;
+  stander.end_reason = record::EndReason::kTimeLimit;
   stander.time_s = 60.0;
 
   run.actors = {walker, stander};

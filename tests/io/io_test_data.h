@@ -8,7 +8,7 @@
 
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::io::testing {
@@ -19,7 +19,7 @@ scene::SceneDesc MakeTestScene();
 // "walker": four footsteps, a step-over decision for the can and a walk-around for the post, and a
 // planner-side crossing whose figures differ from the measured ones. "stander": no steps, timed
 // out.
-sim::RunRecord MakeTestRun(const world::World& world);
+record::RunRecord MakeTestRun(const world::World& world);
 
 // The measured figures of the same run, actors listed in the reverse order of the run: "walker"
 // crossed the can (lead step 1, trail step 2) and the rail (lead step 3, no trail swing).

@@ -272,7 +272,7 @@ TEST_F(MetricsJsonTest, WritesSteerBenchBlockAfterActors) {
 
 TEST_F(MetricsJsonTest, SteerBenchScoresOfARecordGiveIdenticalBytes) {
   // Scored from the hand-made run itself, twice.
-  const sim::RunRecord run = testing::MakeTestRun(world_);
+  const record::RunRecord run = testing::MakeTestRun(world_);
   const eval::SteerBenchScores a = eval::ScoreSteerBench(world_, run);
   const eval::SteerBenchScores b = eval::ScoreSteerBench(world_, run);
   const std::string text = MetricsToJson(metrics_, {}, &a);

@@ -54,12 +54,12 @@ class ReportHtmlTest : public ::testing::Test {
 
   std::size_t FootstepCount() const {
     std::size_t n = 0;
-    for (const sim::ActorRecord& actor : run_.actors) n += actor.footsteps.size();
+    for (const record::ActorRecord& actor : run_.actors) n += actor.footsteps.size();
     return n;
   }
 
   world::World world_;
-  sim::RunRecord run_;
+  record::RunRecord run_;
   eval::RunMetrics metrics_;
 };
 
@@ -94,9 +94,9 @@ TEST_F(ReportHtmlTest, HasExactlyOneSvgMapAndTheChartsBesideIt) {
 TEST_F(ReportHtmlTest, OneFootprintPerFootstepLeftAndRightApart) {
   const std::string html = Html();
   std::size_t left = 0, right = 0;
-  for (const sim::ActorRecord& actor : run_.actors) {
-    for (const sim::Footstep& step : actor.footsteps)
-      ++(step.foot == sim::Foot::kLeft ? left : right);
+  for (const record::ActorRecord& actor : run_.actors) {
+    for (const record::Footstep& step : actor.footsteps)
+      ++(step.foot == record::Foot::kLeft ? left : right);
   }
   ASSERT_GT(left, 0u);
   ASSERT_GT(right, 0u);
@@ -132,7 +132,7 @@ TEST_F(ReportHtmlTest, OneRoutePolylinePerActor) {
 TEST_F(ReportHtmlTest, OneLabelPerDecision) {
   const std::string html = Html();
   std::size_t decisions = 0;
-  for (const sim::ActorRecord& actor : run_.actors) decisions += actor.decisions.size();
+  for (const record::ActorRecord& actor : run_.actors) decisions += actor.decisions.size();
   ASSERT_EQ(decisions, 2u);
   EXPECT_EQ(Count(html, "<g class=\"decision\">"), decisions);
   // Name, action, τ and H/L with two decimals.
@@ -187,7 +187,7 @@ TEST_F(ReportHtmlTest, EscapesNamesFromTheScene) {
   scene::SceneDesc scene = testing::MakeTestScene();
   scene.obstacles[1].id = nasty;  // The can.
   const world::World world(scene);
-  sim::RunRecord run = testing::MakeTestRun(world);
+  record::RunRecord run = testing::MakeTestRun(world);
   run.scene_name = nasty;
   run.actors[0].name = nasty;
   eval::RunMetrics metrics = testing::MakeTestMetrics(world);
@@ -250,18 +250,18 @@ TEST_F(ReportHtmlTest, ThousandActorsStayUnderFiveMegabytes) {
   // 1000 actors of 170 footsteps, a route and two decisions each: a SteerSuite hallway's walks
   // (hallway-two-way's 200 actors take 170 steps each on average) for a thousand.
   constexpr int kActors = 1000, kSteps = 170;
-  sim::RunRecord run;
+  record::RunRecord run;
   run.scene_name = "crowd";
   run.dt_s = 1.0 / 60.0;
-  const sim::ActorRecord& model = run_.actors[0];
+  const record::ActorRecord& model = run_.actors[0];
   for (int a = 0; a < kActors; ++a) {
-    sim::ActorRecord actor = model;
+    record::ActorRecord actor = model;
     actor.name = "agent" + std::to_string(a);
     actor.footsteps.clear();
     const double z = -50.0 + 0.1 * a;
     for (int s = 0; s < kSteps; ++s) {
-      sim::Footstep step;
-      step.foot = s % 2 == 0 ? sim::Foot::kLeft : sim::Foot::kRight;
+      record::Footstep step;
+      step.foot = s % 2 == 0 ? record::Foot::kLeft : record::Foot::kRight;
       step.to = {-60.0 + 0.7 * s + 0.001 * a, z + (s % 2 == 0 ? -0.05 : 0.05)};
       step.to_yaw = 0.01 * a;
       actor.footsteps.push_back(step);
@@ -369,23 +369,23 @@ class ReportDetailTest : public ::testing::Test {
   std::string Html(const ReportOptions& options = {}) const {
     return ReportToHtml(world_, run_, metrics_, nullptr, {}, options);
   }
-  const sim::ActorRecord& Walker() const { return run_.actors[0]; }
+  const record::ActorRecord& Walker() const { return run_.actors[0]; }
 
   scene::SceneDesc scene_;
   world::World world_;
-  sim::RunRecord run_;
+  record::RunRecord run_;
   eval::RunMetrics metrics_;
 };
 
 TEST_F(ReportDetailTest, OneSideViewPerCrossingWithBothFootPathsAndTheirFractions) {
-  const std::vector<sim::Crossing>& crossings = Walker().crossings;
+  const std::vector<record::Crossing>& crossings = Walker().crossings;
   ASSERT_EQ(crossings.size(), 2u);  // The can and the rail.
   ASSERT_EQ(metrics_.actors[0].crossings.size(), crossings.size());
   const std::vector<std::string> views =
       Elements(Html(), "<div class=\"detail\">\n<svg class=\"sideview\"", "</div>\n</div>");
   ASSERT_EQ(views.size(), crossings.size());
   for (std::size_t i = 0; i < views.size(); ++i) {
-    const sim::Crossing& c = crossings[i];
+    const record::Crossing& c = crossings[i];
     const world::Obstacle& o = world_.obstacle(c.obstacle);
     const std::string& view = views[i];
     EXPECT_EQ(Count(view, "class=\"lead-path\""), 1u) << view;
@@ -396,7 +396,7 @@ TEST_F(ReportDetailTest, OneSideViewPerCrossingWithBothFootPathsAndTheirFraction
                         TwoDecimals(o.height / Walker().body.leg_length)),
               std::string::npos)
         << view;
-    EXPECT_NE(view.find(std::string("lead: ") + sim::FootName(c.lead) + " foot"),
+    EXPECT_NE(view.find(std::string("lead: ") + record::FootName(c.lead) + " foot"),
               std::string::npos);
     // The fractions written next to it, as recorded: 0.80 and 0.35 (the paper's).
     EXPECT_NE(view.find("step " + std::to_string(c.lead_step) + "): over it at " +
@@ -459,21 +459,21 @@ TEST_F(ReportDetailTest, TimeLineHasATauLinePerObstacleMetATickPerFootfallAMarkP
   const std::vector<std::string> timelines = Elements(Html(), "<svg class=\"timeline\"", "</svg>");
   ASSERT_EQ(timelines.size(), run_.actors.size());
   for (std::size_t a = 0; a < run_.actors.size(); ++a) {
-    const sim::ActorRecord& actor = run_.actors[a];
+    const record::ActorRecord& actor = run_.actors[a];
     const std::string& timeline = timelines[a];
     std::set<std::uint32_t> met;
-    for (const sim::Decision& d : actor.decisions) met.insert(d.obstacle.index());
-    for (const sim::Crossing& c : actor.crossings) met.insert(c.obstacle.index());
+    for (const record::Decision& d : actor.decisions) met.insert(d.obstacle.index());
+    for (const record::Crossing& c : actor.crossings) met.insert(c.obstacle.index());
     std::size_t left = 0, right = 0;
-    for (const sim::Footstep& s : actor.footsteps) ++(s.foot == sim::Foot::kLeft ? left : right);
+    for (const record::Footstep& s : actor.footsteps) ++(s.foot == record::Foot::kLeft ? left : right);
     EXPECT_EQ(Count(timeline, "<path class=\"tau\""), met.size()) << actor.name;
     EXPECT_EQ(Count(timeline, "<rect class=\"footfall fl\""), left) << actor.name;
     EXPECT_EQ(Count(timeline, "<rect class=\"footfall fr\""), right) << actor.name;
     EXPECT_EQ(Count(timeline, "<g class=\"decision-mark\">"), actor.decisions.size());
     // Each marker says the action and the perceived τ (its tooltip names the obstacle).
-    for (const sim::Decision& d : actor.decisions) {
+    for (const record::Decision& d : actor.decisions) {
       const std::string text =
-          std::string(sim::ActionName(d.action)) + ", τ " + TwoDecimals(d.tau_s) + " s";
+          std::string(record::ActionName(d.action)) + ", τ " + TwoDecimals(d.tau_s) + " s";
       EXPECT_NE(timeline.find(">" + text + "</text></g>"), std::string::npos) << timeline;
       EXPECT_NE(timeline.find("<title>" + world_.obstacle(d.obstacle).name + ": " + text),
                 std::string::npos);

@@ -28,7 +28,7 @@ class TraceJsonTest : public ::testing::Test {
   Json Walker() const { return Parsed()["actors"][0]; }
 
   world::World world_;
-  sim::RunRecord run_;
+  record::RunRecord run_;
   eval::RunMetrics metrics_;
 };
 
@@ -74,7 +74,7 @@ TEST_F(TraceJsonTest, WritesBodyGoalAndStatus) {
   EXPECT_EQ(walker["goal"], Json::parse("[25.0, 0.0]"));
   const Json stander = Parsed()["actors"][1];
   EXPECT_EQ(stander["reached_goal"], false);
-  EXPECT_EQ(stander["end_reason"], sim::EndReasonName(sim::EndReason::kTimeLimit));
+  EXPECT_EQ(stander["end_reason"], record::EndReasonName(record::EndReason::kTimeLimit));
   EXPECT_TRUE(stander["footsteps"].empty());
   EXPECT_TRUE(stander["crossings"].empty());
 }

@@ -27,8 +27,8 @@ TEST(DeterminismTest, ActorOrderDoesNotChangeAnyActorsWalk) {
   std::swap(reversed.actors[0], reversed.actors[1]);
   const ScenarioRun backward = RunScene(reversed);
   for (const char* id : {"tall", "short"}) {
-    const sim::ActorRecord& x = forward.record(id);
-    const sim::ActorRecord& y = backward.record(id);
+    const record::ActorRecord& x = forward.record(id);
+    const record::ActorRecord& y = backward.record(id);
     ASSERT_EQ(x.footsteps.size(), y.footsteps.size()) << id;
     for (std::size_t i = 0; i < x.footsteps.size(); ++i) {
       EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to) << id << " step " << i;

@@ -20,7 +20,7 @@ scene::ObstacleDesc Wall(const std::string& id, Vec2 center, Vec2 size) {
   return w;
 }
 
-double WalkedLength(const sim::ActorRecord& actor) {
+double WalkedLength(const record::ActorRecord& actor) {
   double length = 0.0;
   for (std::size_t i = 1; i < actor.root.size(); ++i) {
     length += (actor.root[i].position - actor.root[i - 1].position).norm();
@@ -28,7 +28,7 @@ double WalkedLength(const sim::ActorRecord& actor) {
   return length;
 }
 
-double RouteLength(const sim::ActorRecord& actor) {
+double RouteLength(const record::ActorRecord& actor) {
   double length = 0.0;
   for (std::size_t i = 1; i < actor.route.size(); ++i) {
     length += (actor.route[i] - actor.route[i - 1]).norm();
@@ -53,13 +53,13 @@ scene::SceneDesc UTrap() {
 TEST(RouteTest, AUShapedTrapIsSolvedByTheRouteNotByWandering) {
   const ScenarioRun r = RunScene(UTrap());
   ExpectCleanWalk(r);
-  const sim::ActorRecord& a = r.record("walker");
+  const record::ActorRecord& a = r.record("walker");
   // The route goes round an end of the U: corners beside it, not into it.
   ASSERT_GE(a.route.size(), 3u);
   EXPECT_GT(RouteLength(a), 11.0);
   // Walked as planned: barely longer than the route itself, with no dead end entered.
   EXPECT_LT(WalkedLength(a), RouteLength(a) * 1.1);
-  for (const sim::RootKey& k : a.root) {
+  for (const record::RootKey& k : a.root) {
     const bool inside_the_u = k.position.x() > 4.0 && k.position.x() < 8.0 &&
                               std::abs(k.position.y()) < 2.8;
     EXPECT_FALSE(inside_the_u) << "at " << k.position.transpose();
@@ -77,9 +77,9 @@ TEST(RouteTest, AnEnclosedGoalEndsAtTheClosestPointWithAReason) {
   a.goal = {10.0, 0.0};
   s.actors = {a};
   const ScenarioRun r = RunScene(s);
-  const sim::ActorRecord& w = r.record("walker");
+  const record::ActorRecord& w = r.record("walker");
   EXPECT_FALSE(w.reached_goal);
-  EXPECT_EQ(w.end_reason, sim::EndReason::kUnreachable);
+  EXPECT_EQ(w.end_reason, record::EndReason::kUnreachable);
   EXPECT_NE(w.end_detail.find("enclosed"), std::string::npos) << w.end_detail;
   // It went as near as it could, to the closest point the route reached outside the walls (2.2 m
   // wall to wall from the goal, plus the body's radius), not left standing at the start.

@@ -21,17 +21,17 @@ const eval::ActorMetrics& ScenarioRun::actor(const std::string& id) const {
   return metrics.actors.front();
 }
 
-const sim::ActorRecord& ScenarioRun::record(const std::string& id) const {
-  for (const sim::ActorRecord& a : run.actors) {
+const record::ActorRecord& ScenarioRun::record(const std::string& id) const {
+  for (const record::ActorRecord& a : run.actors) {
     if (a.name == id) return a;
   }
   ADD_FAILURE() << "no actor " << id;
   return run.actors.front();
 }
 
-const sim::Decision* ScenarioRun::decision(const std::string& id, const std::string& name) const {
+const record::Decision* ScenarioRun::decision(const std::string& id, const std::string& name) const {
   const ObstacleId obstacle = world->Find(name);
-  for (const sim::Decision& d : record(id).decisions) {
+  for (const record::Decision& d : record(id).decisions) {
     if (d.obstacle == obstacle) return &d;
   }
   return nullptr;
@@ -49,7 +49,7 @@ ScenarioRun RunScene(const scene::SceneDesc& scene, const sim::SimConfig& config
   ScenarioRun r;
   r.scene = scene;
   r.world = std::make_unique<world::World>(r.scene);
-  Result<sim::RunRecord> run = sim::Simulate(r.scene, *r.world, config);
+  Result<record::RunRecord> run = sim::Simulate(r.scene, *r.world, config);
   EXPECT_TRUE(run.ok());
   if (run.ok()) r.run = std::move(run).value();
   r.metrics = eval::Evaluate(*r.world, r.run);
@@ -64,7 +64,7 @@ ScenarioRun RunSceneFile(const std::string& file) {
   return RunScene(scene.value());
 }
 
-void ExpectHumanLikeCrossing(const eval::CrossingFigures& c, const sim::ActorRecord& actor) {
+void ExpectHumanLikeCrossing(const eval::CrossingFigures& c, const record::ActorRecord& actor) {
   SCOPED_TRACE("crossing " + c.obstacle_name);
   EXPECT_NEAR(c.lead_fraction, 0.80, kFractionTolerance);
   ASSERT_GE(c.trail_step, 0) << "only one foot passed over it";

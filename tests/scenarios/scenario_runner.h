@@ -6,7 +6,7 @@
 
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/sim/sim_config.h"
 #include "tauwalk/world/world.h"
 
@@ -15,13 +15,13 @@ namespace tauwalk::testing {
 struct ScenarioRun {
   scene::SceneDesc scene;
   std::unique_ptr<world::World> world;
-  sim::RunRecord run;
+  record::RunRecord run;
   eval::RunMetrics metrics;
 
   const eval::ActorMetrics& actor(const std::string& id) const;
-  const sim::ActorRecord& record(const std::string& id) const;
+  const record::ActorRecord& record(const std::string& id) const;
   // The decision about obstacle `name` by actor `id`, or nullptr.
-  const sim::Decision* decision(const std::string& id, const std::string& name) const;
+  const record::Decision* decision(const std::string& id, const std::string& name) const;
   const eval::CrossingFigures* crossing(const std::string& id, const std::string& name) const;
 };
 
@@ -31,7 +31,7 @@ ScenarioRun RunScene(const scene::SceneDesc& scene, const sim::SimConfig& config
 
 // Checks shared by every step-over: fractions within tolerance of 0.80 / 0.35, both swings clear
 // the obstacle, and only the last two steps before the lead swing departed from normal.
-void ExpectHumanLikeCrossing(const eval::CrossingFigures& c, const sim::ActorRecord& actor);
+void ExpectHumanLikeCrossing(const eval::CrossingFigures& c, const record::ActorRecord& actor);
 
 // Every actor reached its goal, nothing touched.
 void ExpectCleanWalk(const ScenarioRun& run);

@@ -28,15 +28,15 @@ std::vector<std::string> RunCase(const char* name) {
   const Result<scene::SceneDesc> scene = scene::LoadSteerSuiteFile(file.string());
   if (!scene.ok()) return {scene.errors().front().ToString()};
   const world::World world(scene.value());
-  const Result<sim::RunRecord> run = sim::Simulate(scene.value(), world);
+  const Result<record::RunRecord> run = sim::Simulate(scene.value(), world);
   if (!run.ok()) return {run.errors().front().ToString()};
   const eval::SteerBenchScores scores =
       eval::ScoreSteerBench(world, run.value(), eval::RoutesFromScene(scene.value()));
   for (std::size_t i = 0; i < run.value().actors.size(); ++i) {
-    const sim::ActorRecord& actor = run.value().actors[i];
+    const record::ActorRecord& actor = run.value().actors[i];
     const eval::SteerBenchActorScore& score = scores.actors[i];
     if (!actor.reached_goal) {
-      problems.push_back(actor.name + " " + sim::EndReasonName(actor.end_reason) + " " +
+      problems.push_back(actor.name + " " + record::EndReasonName(actor.end_reason) + " " +
                          actor.end_detail);
     }
     if (score.obstacle_collisions > 0) {

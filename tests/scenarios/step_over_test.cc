@@ -9,9 +9,9 @@ namespace {
 TEST(StepOverTest, StepsOverCan) {
   const ScenarioRun r = RunSceneFile("can.json");
   ExpectCleanWalk(r);
-  const sim::Decision* d = r.decision("walker", "drinks_can");
+  const record::Decision* d = r.decision("walker", "drinks_can");
   ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->action, sim::Action::kStepOver);
+  EXPECT_EQ(d->action, record::Action::kStepOver);
   const eval::CrossingFigures* c = r.crossing("walker", "drinks_can");
   ASSERT_NE(c, nullptr);
   ExpectHumanLikeCrossing(*c, r.record("walker"));
@@ -30,13 +30,13 @@ TEST(StepOverTest, TallerActorStepsOverWhatShorterWalksAround) {
   // for a 1.50 m one.
   const ScenarioRun r = RunSceneFile("rail_body_scaled.json");
   ExpectCleanWalk(r);
-  const sim::Decision* tall = r.decision("tall", "rail_tall_lane");
-  const sim::Decision* shorter = r.decision("short", "rail_short_lane");
+  const record::Decision* tall = r.decision("tall", "rail_tall_lane");
+  const record::Decision* shorter = r.decision("short", "rail_short_lane");
   ASSERT_NE(tall, nullptr);
   ASSERT_NE(shorter, nullptr);
-  EXPECT_EQ(tall->action, sim::Action::kStepOver);
+  EXPECT_EQ(tall->action, record::Action::kStepOver);
   EXPECT_NEAR(tall->height_over_leg, 0.32, 0.005);
-  EXPECT_EQ(shorter->action, sim::Action::kWalkAround);
+  EXPECT_EQ(shorter->action, record::Action::kWalkAround);
   EXPECT_NEAR(shorter->height_over_leg, 0.42, 0.005);
   const eval::CrossingFigures* c = r.crossing("tall", "rail_tall_lane");
   ASSERT_NE(c, nullptr);
@@ -48,13 +48,13 @@ TEST(StepOverTest, TallerActorStepsOverWhatShorterWalksAround) {
 TEST(StepOverTest, JustBelowFourTenthsOfLegLengthIsSteppedOverJustAboveIsWalkedAround) {
   const ScenarioRun r = RunSceneFile("threshold.json");
   ExpectCleanWalk(r);
-  const sim::Decision* below = r.decision("below", "box_0_39_leg");
-  const sim::Decision* above = r.decision("above", "box_0_41_leg");
+  const record::Decision* below = r.decision("below", "box_0_39_leg");
+  const record::Decision* above = r.decision("above", "box_0_41_leg");
   ASSERT_NE(below, nullptr);
   ASSERT_NE(above, nullptr);
-  EXPECT_EQ(below->action, sim::Action::kStepOver);
+  EXPECT_EQ(below->action, record::Action::kStepOver);
   EXPECT_NEAR(below->height_over_leg, 0.39, 0.002);
-  EXPECT_EQ(above->action, sim::Action::kWalkAround);
+  EXPECT_EQ(above->action, record::Action::kWalkAround);
   EXPECT_NEAR(above->height_over_leg, 0.41, 0.002);
   ExpectHumanLikeCrossing(*r.crossing("below", "box_0_39_leg"), r.record("below"));
   EXPECT_EQ(r.crossing("above", "box_0_41_leg"), nullptr);
@@ -63,10 +63,10 @@ TEST(StepOverTest, JustBelowFourTenthsOfLegLengthIsSteppedOverJustAboveIsWalkedA
 TEST(StepOverTest, LowButTooDeepForOneStepIsWalkedAround) {
   const ScenarioRun r = RunSceneFile("deep_platform.json");
   ExpectCleanWalk(r);
-  const sim::Decision* d = r.decision("walker", "platform");
+  const record::Decision* d = r.decision("walker", "platform");
   ASSERT_NE(d, nullptr);
   EXPECT_LT(d->height_over_leg, 0.4);
-  EXPECT_EQ(d->action, sim::Action::kWalkAround);
+  EXPECT_EQ(d->action, record::Action::kWalkAround);
   EXPECT_EQ(r.crossing("walker", "platform"), nullptr);
 }
 
@@ -83,7 +83,7 @@ TEST(StepOverTest, CansCloseTogetherAreSteppedOverInSequenceWithoutTouching) {
   ASSERT_GE(second->trail_step, 0);
   EXPECT_GT(second->lead_clearance_m, 0.1);
   EXPECT_GT(second->trail_clearance_m, 0.1);
-  const sim::ActorRecord& walker = r.record("walker");
+  const record::ActorRecord& walker = r.record("walker");
   const double nominal = walker.body.step_length;
   for (std::size_t i = 1; i < walker.footsteps.size(); ++i) {
     const double step = (walker.footsteps[i].to - walker.footsteps[i - 1].to).norm();

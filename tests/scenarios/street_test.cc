@@ -18,9 +18,9 @@ TEST(StreetTest, StepsOverEveryLowObjectInItsWay) {
   const ScenarioRun& r = Street();
   for (const char* name : {"drinks_can", "planter", "hose", "low_rail"}) {
     SCOPED_TRACE(name);
-    const sim::Decision* d = r.decision("walker", name);
+    const record::Decision* d = r.decision("walker", name);
     ASSERT_NE(d, nullptr);
-    EXPECT_EQ(d->action, sim::Action::kStepOver);
+    EXPECT_EQ(d->action, record::Action::kStepOver);
     const eval::CrossingFigures* c = r.crossing("walker", name);
     ASSERT_NE(c, nullptr);
     ExpectHumanLikeCrossing(*c, r.record("walker"));
@@ -32,9 +32,9 @@ TEST(StreetTest, WalksAroundEveryLampPostAndLetterBoxInItsWay) {
   const ScenarioRun& r = Street();
   for (const char* name : {"lamp_post_1", "letter_box", "lamp_post_2"}) {
     SCOPED_TRACE(name);
-    const sim::Decision* d = r.decision("walker", name);
+    const record::Decision* d = r.decision("walker", name);
     ASSERT_NE(d, nullptr);
-    EXPECT_EQ(d->action, sim::Action::kWalkAround);
+    EXPECT_EQ(d->action, record::Action::kWalkAround);
     EXPECT_EQ(r.crossing("walker", name), nullptr);
   }
   EXPECT_GE(r.actor("walker").walk_around_min_side_clearance_m, 0.29);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "scenarios/scenario_runner.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 
 namespace tauwalk::testing {
 namespace {
@@ -14,7 +14,7 @@ constexpr double kSideClearanceM = 0.30;
 constexpr double kClearanceToleranceM = 0.01;
 
 // Largest heading change from one footstep to the next. [deg]
-double LargestTurnPerStep(const sim::ActorRecord& a) {
+double LargestTurnPerStep(const record::ActorRecord& a) {
   double largest = 0.0;
   for (std::size_t i = 1; i < a.footsteps.size(); ++i) {
     largest = std::max(
@@ -25,9 +25,9 @@ double LargestTurnPerStep(const sim::ActorRecord& a) {
 
 void ExpectWalkedAround(const ScenarioRun& r, const std::string& obstacle) {
   ExpectCleanWalk(r);
-  const sim::Decision* d = r.decision("walker", obstacle);
+  const record::Decision* d = r.decision("walker", obstacle);
   ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->action, sim::Action::kWalkAround);
+  EXPECT_EQ(d->action, record::Action::kWalkAround);
   // Decided a few seconds ahead, by time-to-contact.
   EXPECT_GT(d->tau_s, 2.0);
   EXPECT_LE(d->tau_s, 3.0);
@@ -42,8 +42,8 @@ TEST(WalkAroundTest, WalksAroundLetterBox) {
   ExpectWalkedAround(r, "letter_box");
   // The box stands 0.15 m to the right of the line (+z is to the right when walking along +x), so
   // the smaller deviation passes it on the left, at z < 0.
-  const sim::ActorRecord& walker = r.record("walker");
-  const sim::RootKey abreast = sim::RootAt(walker, walker.root.front().t + 7.0 / walker.body.speed);
+  const record::ActorRecord& walker = r.record("walker");
+  const record::RootKey abreast = record::RootAt(walker, walker.root.front().t + 7.0 / walker.body.speed);
   EXPECT_LT(abreast.position.y(), 0.0);
 }
 
@@ -54,9 +54,9 @@ TEST(WalkAroundTest, WalksAroundLampPost) {
 
 TEST(WalkAroundTest, HeadsBackToTheGoalAfterwards) {
   const ScenarioRun r = RunSceneFile("letter_box.json");
-  const sim::ActorRecord& walker = r.record("walker");
+  const record::ActorRecord& walker = r.record("walker");
   // The last footsteps point at the goal again.
-  const sim::Footstep& last = walker.footsteps[walker.footsteps.size() - 3];
+  const record::Footstep& last = walker.footsteps[walker.footsteps.size() - 3];
   const Vec2 to_goal = walker.goal - last.to;
   EXPECT_LT(std::abs(RadToDeg(WrapAngle(DirectionToYaw(to_goal) - last.to_yaw))), 10.0);
 }

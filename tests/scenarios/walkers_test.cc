@@ -32,31 +32,31 @@ scene::SceneDesc Open(std::initializer_list<scene::ActorDesc> actors) {
 
 // The smallest gap between two bodies (shoulder-width discs) over the run, sampled at 20 Hz. [m]
 double LeastGap(const ScenarioRun& r, const std::string& a, const std::string& b) {
-  const sim::ActorRecord& x = r.record(a);
-  const sim::ActorRecord& y = r.record(b);
+  const record::ActorRecord& x = r.record(a);
+  const record::ActorRecord& y = r.record(b);
   const double end = std::max(x.time_s, y.time_s);
   double least = std::numeric_limits<double>::infinity();
   for (double t = 0.0; t <= end; t += 0.05) {
-    const double d = (sim::RootAt(x, t).position - sim::RootAt(y, t).position).norm();
+    const double d = (record::RootAt(x, t).position - record::RootAt(y, t).position).norm();
     least = std::min(least, d - x.body.half_width() - y.body.half_width());
   }
   return least;
 }
 
 // The most any step of `id` departed from the body's normal length, as a fraction of it.
-double LargestStepChange(const sim::ActorRecord& actor) {
+double LargestStepChange(const record::ActorRecord& actor) {
   double largest = 0.0;
   for (std::size_t i = 1; i + 2 < actor.footsteps.size(); ++i) {
-    const sim::Footstep& s = actor.footsteps[i];
+    const record::Footstep& s = actor.footsteps[i];
     const double length = (s.to - s.from).norm() / 2.0;  // a swing covers two steps
     largest = std::max(largest, std::abs(length / actor.body.step_length - 1.0));
   }
   return largest;
 }
 
-double LargestHeadingOff(const sim::ActorRecord& actor, const Vec2& line) {
+double LargestHeadingOff(const record::ActorRecord& actor, const Vec2& line) {
   double largest = 0.0;
-  for (const sim::RootKey& k : actor.root) {
+  for (const record::RootKey& k : actor.root) {
     largest = std::max(largest, std::acos(std::clamp(YawToDirection(k.yaw).dot(line), -1.0, 1.0)));
   }
   return RadToDeg(largest);
@@ -86,15 +86,15 @@ TEST(WalkersTest, OvertakingASlowerWalker) {
   EXPECT_GT(LeastGap(r, "slow", "fast"), 0.05);
   // The fast one has passed the slow one well before the slow one arrives.
   const double t = r.record("slow").time_s;
-  EXPECT_GT(sim::RootAt(r.record("fast"), t).position.x(), 25.0);
+  EXPECT_GT(record::RootAt(r.record("fast"), t).position.x(), 25.0);
 }
 
 TEST(WalkersTest, AloneTheWalkIsUnchangedByOthersFarAway) {
   const ScenarioRun alone = RunScene(Open({Actor("a", {0, 0}, {20, 0})}));
   const ScenarioRun with =
       RunScene(Open({Actor("a", {0, 0}, {20, 0}), Actor("b", {0, 40}, {20, 40})}));
-  const sim::ActorRecord& x = alone.record("a");
-  const sim::ActorRecord& y = with.record("a");
+  const record::ActorRecord& x = alone.record("a");
+  const record::ActorRecord& y = with.record("a");
   ASSERT_EQ(x.footsteps.size(), y.footsteps.size());
   for (std::size_t i = 0; i < x.footsteps.size(); ++i)
     EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to);
@@ -110,7 +110,7 @@ TEST(WalkersTest, StoppingAndSettingOffKeepsTheFeetInOrder) {
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no SteerSuite case at " << file;
   const ScenarioRun r = RunScene(scene::LoadSteerSuiteFile(file).value());
   int waits = 0;
-  for (const sim::ActorRecord& a : r.run.actors) {
+  for (const record::ActorRecord& a : r.run.actors) {
     SCOPED_TRACE(a.name);
     for (std::size_t i = 1; i < a.footsteps.size(); ++i) {
       EXPECT_NE(a.footsteps[i].foot, a.footsteps[i - 1].foot) << "step " << i;
@@ -138,8 +138,8 @@ TEST(WalkersTest, FacingAwayInACorridorTurnsOnTheSpot) {
   const ScenarioRun r = RunScene(s);
   ExpectCleanWalk(r);
   // Until it faces within a right angle of the goal, the pelvis stays where it stood.
-  const sim::ActorRecord& back = r.record("back");
-  for (const sim::RootKey& k : back.root) {
+  const record::ActorRecord& back = r.record("back");
+  for (const record::RootKey& k : back.root) {
     if (YawToDirection(k.yaw).dot(Vec2(-1, 0)) > 0.0) break;
     EXPECT_LT(k.position.norm(), 0.05) << "at " << k.t << " s";
   }
@@ -174,8 +174,8 @@ TEST(WalkersTest, ActorOrderDoesNotChangeTheMeeting) {
   const ScenarioRun b =
       RunScene(Open({Actor("west", {20, 0}, {0, 0}), Actor("east", {0, 0}, {20, 0.3})}));
   for (const char* id : {"east", "west"}) {
-    const sim::ActorRecord& x = a.record(id);
-    const sim::ActorRecord& y = b.record(id);
+    const record::ActorRecord& x = a.record(id);
+    const record::ActorRecord& y = b.record(id);
     ASSERT_EQ(x.footsteps.size(), y.footsteps.size()) << id;
     for (std::size_t i = 0; i < x.footsteps.size(); ++i) {
       EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to) << id << " step " << i;
@@ -199,8 +199,8 @@ TEST(WalkersTest, ACrowdWalksTheSameInAnyActorOrder) {
   const ScenarioRun a = RunScene(forward);
   const ScenarioRun b = RunScene(backward);
   for (const scene::ActorDesc& actor : ring) {
-    const sim::ActorRecord& x = a.record(actor.id);
-    const sim::ActorRecord& y = b.record(actor.id);
+    const record::ActorRecord& x = a.record(actor.id);
+    const record::ActorRecord& y = b.record(actor.id);
     ASSERT_EQ(x.footsteps.size(), y.footsteps.size()) << actor.id;
     for (std::size_t i = 0; i < x.footsteps.size(); ++i) {
       EXPECT_EQ(x.footsteps[i].to, y.footsteps[i].to) << actor.id << " step " << i;

@@ -69,7 +69,7 @@ Counted AllocationsOverSteps(const scene::SceneDesc& scene, int threads, int war
   const long before = test_support::AllocationsSoFar();
   for (int i = 0; i < steps; ++i) crowd->Step();
   counted.allocations = test_support::AllocationsSoFar() - before;
-  for (const ActorRecord& a : crowd->TakeRecord().actors) counted.crossings += a.crossings.size();
+  for (const record::ActorRecord& a : crowd->TakeRecord().actors) counted.crossings += a.crossings.size();
   return counted;
 }
 

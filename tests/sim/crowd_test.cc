@@ -30,7 +30,7 @@ std::string TraceOf(const scene::SceneDesc& scene, int threads) {
   SimConfig config;
   config.max_time_s = 20.0;
   config.threads = threads;
-  const RunRecord run = Simulate(scene, world, config).value();
+  const record::RunRecord run = Simulate(scene, world, config).value();
   return io::TraceToJson(world, run, eval::Evaluate(world, run));
 }
 
@@ -61,7 +61,7 @@ TEST(CrowdTest, SteppedByHandItGivesWhatSimulateGives) {
       EXPECT_GT(crowd->state(0).velocity.x(), 0.5);
       EXPECT_FALSE(crowd->state(0).done);
       // Its record so far: the footstep under way lands after now, from where the last landed.
-      const ActorRecord& so_far = crowd->record(0);
+      const record::ActorRecord& so_far = crowd->record(0);
       ASSERT_GE(so_far.footsteps.size(), 2u);
       EXPECT_GT(so_far.footsteps.back().land_s, crowd->time_s());
       EXPECT_LE(so_far.footsteps.back().lift_s, crowd->time_s());
@@ -70,9 +70,9 @@ TEST(CrowdTest, SteppedByHandItGivesWhatSimulateGives) {
   }
   EXPECT_TRUE(crowd->state(0).done);
   EXPECT_NEAR(crowd->time_s(), steps * config.dt_s, 1e-9);
-  RunRecord by_hand = crowd->TakeRecord();
+  record::RunRecord by_hand = crowd->TakeRecord();
   by_hand.scene_name = scene.name;
-  const RunRecord simulated = Simulate(scene, world, config).value();
+  const record::RunRecord simulated = Simulate(scene, world, config).value();
   EXPECT_EQ(io::TraceToJson(world, by_hand, eval::Evaluate(world, by_hand)),
             io::TraceToJson(world, simulated, eval::Evaluate(world, simulated)));
 }
@@ -121,13 +121,13 @@ TEST(CrowdTest, ABoundedHistoryWalksTheSameAndKeepsTheLastSteps) {
     }
   }
   EXPECT_TRUE(bounded->all_done());
-  const RunRecord all = whole->TakeRecord();
-  const RunRecord kept = bounded->TakeRecord();
+  const record::RunRecord all = whole->TakeRecord();
+  const record::RunRecord kept = bounded->TakeRecord();
   int crossings_kept = 0;
   int actors_with_history_let_go = 0;
   for (std::size_t i = 0; i < all.actors.size(); ++i) {
-    const ActorRecord& a = all.actors[i];
-    const ActorRecord& b = kept.actors[i];
+    const record::ActorRecord& a = all.actors[i];
+    const record::ActorRecord& b = kept.actors[i];
     SCOPED_TRACE(a.name);
     EXPECT_EQ(a.first_footstep, 0);
     ASSERT_LE(b.footsteps.size(), 2u * kShortestHistorySteps);

@@ -26,7 +26,7 @@ TEST(SimulationTest, TheReadmeQuickStartRuns) {
       scene::LoadSceneFile(std::string(TAUWALK_SOURCE_DIR) + "/scenes/can.json");
   ASSERT_TRUE(scene.ok());
   const world::World world(scene.value());
-  Result<RunRecord> run = Simulate(scene.value(), world);
+  Result<record::RunRecord> run = Simulate(scene.value(), world);
   ASSERT_TRUE(run.ok());
   const eval::RunMetrics metrics = eval::Evaluate(world, run.value());
   EXPECT_EQ(metrics.actors_reached_goal, 1);
@@ -36,25 +36,25 @@ TEST(SimulationTest, TheReadmeQuickStartRuns) {
 TEST(SimulationTest, StartsFromStandingAndStopsWithTheFeetTogetherAtTheGoal) {
   const scene::SceneDesc s = OpenGround();
   const world::World world(s);
-  const RunRecord run = Simulate(s, world).value();
-  const ActorRecord& a = run.actors[0];
+  const record::RunRecord run = Simulate(s, world).value();
+  const record::ActorRecord& a = run.actors[0];
   ASSERT_GE(a.footsteps.size(), 4u);
   EXPECT_TRUE(a.reached_goal);
   // The first swing leaves from the stance, one foot beside the other.
   EXPECT_EQ(a.footsteps[0].from, a.stance_right);
   // Feet together at the end: the last two landings are level along the walking direction.
-  const Footstep& last = a.footsteps.back();
-  const Footstep& before = a.footsteps[a.footsteps.size() - 2];
+  const record::Footstep& last = a.footsteps.back();
+  const record::Footstep& before = a.footsteps[a.footsteps.size() - 2];
   EXPECT_NEAR(last.to.x(), before.to.x(), 1e-6);
-  EXPECT_NEAR((RootAt(a, a.time_s).position - s.actors[0].goal).norm(), 0.0, 0.05);
-  EXPECT_EQ(RootAt(a, a.time_s + 1.0).position, RootAt(a, a.time_s).position);
+  EXPECT_NEAR((record::RootAt(a, a.time_s).position - s.actors[0].goal).norm(), 0.0, 0.05);
+  EXPECT_EQ(record::RootAt(a, a.time_s + 1.0).position, record::RootAt(a, a.time_s).position);
 }
 
 TEST(SimulationTest, FeetAlternateAndEachSwingStartsWhereThatFootLanded) {
   const scene::SceneDesc s = scene::StreetScene();
   const world::World world(s);
-  const RunRecord run = Simulate(s, world).value();
-  const ActorRecord& a = run.actors[0];
+  const record::RunRecord run = Simulate(s, world).value();
+  const record::ActorRecord& a = run.actors[0];
   for (std::size_t i = 2; i < a.footsteps.size(); ++i) {
     EXPECT_NE(a.footsteps[i].foot, a.footsteps[i - 1].foot) << i;
     EXPECT_EQ(a.footsteps[i].from, a.footsteps[i - 2].to) << i;
@@ -68,11 +68,11 @@ TEST(SimulationTest, WaypointsAreVisitedInOrder) {
   scene::SceneDesc s = OpenGround({0.0, 0.0});
   s.actors[0].waypoints = {{6.0, 0.0}, {6.0, 6.0}};
   const world::World world(s);
-  const ActorRecord a = Simulate(s, world).value().actors[0];
+  const record::ActorRecord a = Simulate(s, world).value().actors[0];
   EXPECT_TRUE(a.reached_goal);
   double closest_first = 1e9, closest_second = 1e9, t_first = 0, t_second = 0;
   for (double t = 0.0; t < a.time_s; t += 0.02) {
-    const Vec2 p = RootAt(a, t).position;
+    const Vec2 p = record::RootAt(a, t).position;
     if ((p - Vec2(6, 0)).norm() < closest_first) {
       closest_first = (p - Vec2(6, 0)).norm();
       t_first = t;
@@ -91,7 +91,7 @@ TEST(SimulationTest, StartTimeDelaysTheWalk) {
   scene::SceneDesc s = OpenGround();
   s.actors[0].start_time = 2.0;
   const world::World world(s);
-  const ActorRecord a = Simulate(s, world).value().actors[0];
+  const record::ActorRecord a = Simulate(s, world).value().actors[0];
   EXPECT_GE(a.footsteps.front().lift_s, 2.0);
 }
 
@@ -105,9 +105,9 @@ TEST(SimulationTest, AGoalBehindAWallEndsBlockedNotStuck) {
   wall.height = 3.0;
   s.obstacles.push_back(wall);
   const world::World world(s);
-  const ActorRecord a = Simulate(s, world).value().actors[0];
+  const record::ActorRecord a = Simulate(s, world).value().actors[0];
   EXPECT_FALSE(a.reached_goal);
-  EXPECT_NE(a.end_reason, EndReason::kReachedGoal);
+  EXPECT_NE(a.end_reason, record::EndReason::kReachedGoal);
   const eval::RunMetrics m = eval::Evaluate(world, Simulate(s, world).value());
   EXPECT_TRUE(m.actors[0].contacts.empty());
 }
@@ -117,7 +117,7 @@ TEST(SimulationTest, RejectsAConfigurationOutOfRange) {
   const world::World world(s);
   SimConfig config;
   config.dt_s = 0.5;
-  const Result<RunRecord> run = Simulate(s, world, config);
+  const Result<record::RunRecord> run = Simulate(s, world, config);
   ASSERT_FALSE(run.ok());
   EXPECT_EQ(run.errors().front().path, "dt_s");
 }

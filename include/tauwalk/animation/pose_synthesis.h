@@ -8,7 +8,7 @@
 
 #include "tauwalk/animation/clip.h"
 #include "tauwalk/animation/skeleton.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::animation {
@@ -57,7 +57,7 @@ struct PoseConfig {
 class PoseSampler {
  public:
   // `skeleton` must be MakeSkeleton(actor.body); config.fps must be in (0, 1000].
-  PoseSampler(const sim::ActorRecord& actor, const Skeleton& skeleton, const world::World& world,
+  PoseSampler(const record::ActorRecord& actor, const Skeleton& skeleton, const world::World& world,
               const PoseConfig& config = {});
   PoseSampler(PoseSampler&&) noexcept;
   PoseSampler& operator=(PoseSampler&&) noexcept;
@@ -88,7 +88,7 @@ class PoseSampler {
 // Samples `actor` at config.fps from t = 0 through its end time and on until the foot that landed
 // last is flat (a fifth of a step): every frame of a PoseSampler. `skeleton` must be
 // MakeSkeleton(actor.body). Frame i is at time i / fps.
-Clip SynthesizeClip(const sim::ActorRecord& actor, const Skeleton& skeleton,
+Clip SynthesizeClip(const record::ActorRecord& actor, const Skeleton& skeleton,
                     const world::World& world, const PoseConfig& config = {});
 
 }  // namespace tauwalk::animation

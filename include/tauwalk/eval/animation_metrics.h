@@ -34,7 +34,7 @@
 #include "tauwalk/animation/clip.h"
 #include "tauwalk/animation/skeleton.h"
 #include "tauwalk/eval/metrics.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::eval {
@@ -109,6 +109,6 @@ struct AnimationMetrics {
 // standard leg joints (Left/Right UpLeg, Leg, Foot, ToeBase with an end site); figures that need a
 // missing joint stay 0. Same input, same output.
 AnimationMetrics MeasureAnimation(const animation::Skeleton& skeleton, const animation::Clip& clip,
-                                  const sim::ActorRecord& actor, const world::World& world);
+                                  const record::ActorRecord& actor, const world::World& world);
 
 }  // namespace tauwalk::eval

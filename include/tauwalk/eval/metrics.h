@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::eval {
@@ -130,6 +130,6 @@ const ActorMetrics* FindActorMetrics(const RunMetrics& metrics, std::size_t inde
                                      const std::string& id);
 
 // Measures every actor of `run` in `world`. Same input, same output.
-RunMetrics Evaluate(const world::World& world, const sim::RunRecord& run);
+RunMetrics Evaluate(const world::World& world, const record::RunRecord& run);
 
 }  // namespace tauwalk::eval

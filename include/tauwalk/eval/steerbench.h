@@ -11,7 +11,7 @@
 // default fixed frame rate, DEFAULT_FIXED_FPS 20, in steerlib/src/SimulationOptions.cpp.
 //
 // Sampling. SteerLib measures an agent once per simulation frame, 20 frames per second by default.
-// The tauwalk root moves continuously (arcs between keys, sim::RootAt), so it is resampled at that
+// The tauwalk root moves continuously (arcs between keys, record::RootAt), so it is resampled at that
 // rate: samples p_0..p_N at t_k = t_start + k / 20 s, the last one clamped to the actor's end (so
 // the final frame is shorter when the walk is not a whole number of frames). Frame k (1..N) runs
 // from t_{k-1} to t_k, dt_k = t_k - t_{k-1}, with velocity v_k = (p_k - p_{k-1}) / dt_k. An actor
@@ -72,7 +72,7 @@
 #include "tauwalk/affordance/affordance.h"
 #include "tauwalk/core/vec.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::eval {
@@ -168,7 +168,7 @@ struct SteerBenchScores {
 // sample; between actors, a bounding-box test per pair and a per-sample check only for the pairs
 // whose boxes and time spans overlap (fine for tens to hundreds of actors; not a crowd broad
 // phase).
-SteerBenchScores ScoreSteerBench(const world::World& world, const sim::RunRecord& run,
+SteerBenchScores ScoreSteerBench(const world::World& world, const record::RunRecord& run,
                                  std::span<const SteerBenchRoute> routes = {},
                                  const SteerBenchConfig& config = {});
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <span>
 
+#include "tauwalk/body/body.h"
 #include "tauwalk/core/id.h"
 #include "tauwalk/gait/gait_config.h"
 
@@ -61,6 +62,15 @@ CrossingPlan PlanCrossing(const PlannerContext& context, const Hurdle& hurdle, i
 // change to the normal steps. Infeasible when no lead landing gives a clear crossing.
 CrossingPlan PlanBestCrossing(const PlannerContext& context, const Hurdle& hurdle,
                               const GaitConfig& config);
+
+// The deepest obstacle one crossing step clears, in normal step lengths: what the affordance of
+// stepping over asks of the gait. The lead foot passes the obstacle's middle at lead_fraction of
+// its swing and the swing spans at most two steps of max_step_ratio, so the part of the swing
+// beyond the middle, (1 - lead_fraction) * 2 * max_step_ratio steps, must hold half the depth plus
+// the heel (the foot lands beyond the far edge) and the edge margin:
+// D / s <= 2 * ((1 - f_lead) * 2 * r_max - (heel + margin) / s). For a 1.75 m adult (s = 0.73 m,
+// heel 0.13 m, margin 0.02 m) that is 0.70 steps, about 0.51 m.
+double MaxCrossingDepthInSteps(const body::Body& body, const GaitConfig& config);
 
 // True when a foot centred at `position` keeps `margin` from every keep-out interval.
 bool FootfallIsClear(const PlannerContext& context, double position, double margin);

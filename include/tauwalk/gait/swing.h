@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "tauwalk/body/body.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/obstacle.h"
 
 namespace tauwalk::gait {
@@ -14,7 +14,7 @@ namespace tauwalk::gait {
 // Height of the sole's lowest point at fraction `s` of the swing by distance [0, 1]. Zero at
 // lift-off and landing; rises smoothly (C1) to `apex_m` at `hold_begin`, holds it to `hold_end`,
 // and falls smoothly to zero. [m]
-double SoleHeightAt(const sim::Footstep& step, double s);
+double SoleHeightAt(const record::Footstep& step, double s);
 
 // The fraction of the swing by distance where the foot centre passes over `obstacle`: the middle of
 // the chord the straight line from->to cuts through the footprint (as shared/tools/bvhcheck.py
@@ -25,11 +25,11 @@ std::optional<double> CrossingFraction(const world::Obstacle& obstacle, const Ve
 // The interval of swing fractions over which any part of the foot (heel behind the centre to toe
 // ahead of it, along the swing) is over the footprint. Nothing when the foot never is.
 std::optional<world::Interval> FootOverInterval(const world::Obstacle& obstacle,
-                                                const sim::Footstep& step, const body::Body& body);
+                                                const record::Footstep& step, const body::Body& body);
 
 // Lowest height of the sole above the obstacle's top while any part of the foot is over it
 // (negative: the foot passes through it). Nothing when the foot never passes over it. [m]
-std::optional<double> SwingClearance(const world::Obstacle& obstacle, const sim::Footstep& step,
+std::optional<double> SwingClearance(const world::Obstacle& obstacle, const record::Footstep& step,
                                      const body::Body& body);
 
 }  // namespace tauwalk::gait

@@ -11,7 +11,7 @@
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/eval/steerbench.h"
 #include "tauwalk/perception/perception.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::io {
@@ -83,7 +83,7 @@ struct ReportOptions {
 //   or crossed) with its τ = distance to its near edge along the root's heading / root speed, from
 //   when it is within view_range_m ahead until it is reached; a "footfall fl"/"footfall fr" tick
 //   per footstep at its landing; a "decision-mark" per decision (its action and perceived τ).
-std::string ReportToHtml(const world::World& world, const sim::RunRecord& run,
+std::string ReportToHtml(const world::World& world, const record::RunRecord& run,
                          const eval::RunMetrics& metrics,
                          const eval::SteerBenchScores* steerbench = nullptr,
                          const std::vector<ReportRealismTable>& realism = {},

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "tauwalk/eval/metrics.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::io {
@@ -15,7 +15,7 @@ namespace tauwalk::io {
 // are the measured ones from `metrics` (matched to the run's actors by id), so the trace says what
 // the feet did, not what the planner meant; a crossing with no trail swing has null trail fields.
 // Obstacles are named by their scene id. Never throws.
-std::string TraceToJson(const world::World& world, const sim::RunRecord& run,
+std::string TraceToJson(const world::World& world, const record::RunRecord& run,
                         const eval::RunMetrics& metrics);
 
 }  // namespace tauwalk::io

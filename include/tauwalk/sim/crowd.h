@@ -4,7 +4,7 @@
 //   tauwalk::world::World world(scene);
 //   auto crowd = tauwalk::sim::Crowd::Create(scene, world, config);   // routes planned here
 //   while (!crowd->all_done()) crowd->Step();                          // no allocation per step
-//   tauwalk::sim::RunRecord record = crowd->TakeRecord();
+//   tauwalk::record::RunRecord record = crowd->TakeRecord();
 #pragma once
 
 #include <cstddef>
@@ -12,7 +12,7 @@
 
 #include "tauwalk/core/result.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/sim/sim_config.h"
 #include "tauwalk/world/world.h"
 
@@ -50,11 +50,11 @@ class Crowd {
   // What the actor has done so far: its footsteps up to the one under way (planned when it
   // lifted), root keys, decisions and crossings -- all of them, or the last with a bounded history
   // (SimConfig::history_steps). Valid until the next Step.
-  const ActorRecord& record(std::size_t actor) const;
+  const record::ActorRecord& record(std::size_t actor) const;
 
   // The record of every actor up to now (an actor still walking ends where the last step began);
   // call once, last.
-  RunRecord TakeRecord();
+  record::RunRecord TakeRecord();
 
  private:
   struct Impl;

@@ -5,7 +5,7 @@
 
 #include "tauwalk/core/result.h"
 #include "tauwalk/scene/scene_desc.h"
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/sim/sim_config.h"
 #include "tauwalk/world/world.h"
 
@@ -24,7 +24,7 @@ using SimProgressFn = std::function<void(const SimProgress&)>;
 // Runs every actor of `scene` (already validated, and `world` built from it) until each has reached
 // its goal, is blocked, or the time limit passes. Deterministic: the same inputs give the same
 // record. Fails only on a configuration or body that cannot be simulated (named in the error).
-Result<RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
+Result<record::RunRecord> Simulate(const scene::SceneDesc& scene, const world::World& world,
                            const SimConfig& config = {}, const SimProgressFn& progress = {});
 
 }  // namespace tauwalk::sim

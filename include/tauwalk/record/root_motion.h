@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 
-namespace tauwalk::sim {
+namespace tauwalk::record {
 
 // What stays the same all along one root segment: worked out once, when the segment begins, for
 // a walker that asks where its root is at every simulation step.
@@ -50,4 +50,4 @@ inline RootKey AdvanceRoot(const RootKey& from, double yaw_end, double duration,
   return RootArc::Begin(from, yaw_end, duration).At(elapsed);
 }
 
-}  // namespace tauwalk::sim
+}  // namespace tauwalk::record

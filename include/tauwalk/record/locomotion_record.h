@@ -1,4 +1,4 @@
-// The locomotion record: what the locomotion layer decided, compact and cheap. Footsteps (where and
+// The locomotion record, which every stage of the locomotion layer may read and sim writes: what the locomotion layer decided, compact and cheap. Footsteps (where and
 // when each foot goes), the root path (pelvis ground projection, one key per step), decisions and
 // crossings. Animation, metrics, the trace and the report are all derived from it.
 #pragma once
@@ -7,13 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "tauwalk/affordance/affordance.h"
 #include "tauwalk/body/body.h"
 #include "tauwalk/core/fixed_text.h"
 #include "tauwalk/core/id.h"
 #include "tauwalk/core/vec.h"
 
-namespace tauwalk::sim {
+namespace tauwalk::record {
 
 enum class Foot : std::uint8_t { kLeft, kRight };
 inline Foot Other(Foot f) { return f == Foot::kLeft ? Foot::kRight : Foot::kLeft; }
@@ -49,10 +48,15 @@ struct RootKey {
   double speed = 0.0;            // Speed until the next key. [m/s]
 };
 
+// What a walker does about an obstacle in its way: the one decision, made by the affordance stage
+// and written to the trace as decisions[].action.
 enum class Action : std::uint8_t { kStepOver, kWalkAround };
 inline const char* ActionName(Action a) {
   return a == Action::kStepOver ? "step_over" : "walk_around";
 }
+
+// Room for the words of a decision's reason. [chars]
+inline constexpr std::size_t kReasonCapacity = 72;
 
 // An affordance decision, with the perceived quantities it was made from.
 struct Decision {
@@ -65,7 +69,7 @@ struct Decision {
   Action action = Action::kWalkAround;
   // Why, in words: "0.13 L < 0.40 L, 0.10 steps deep <= 0.72" (held in place: a decision made
   // on the way allocates nothing).
-  FixedText<affordance::kReasonCapacity> reason;
+  FixedText<kReasonCapacity> reason;
 };
 
 // An obstacle stepped over: which swings crossed it and how.
@@ -73,7 +77,7 @@ struct Crossing {
   ObstacleId obstacle;
   Foot lead = Foot::kLeft;
   // The swings' indices in the whole walk: footsteps[lead_step - first_footstep] (the same index
-  // unless the record keeps a bounded history, SimConfig::history_steps).
+  // unless the record keeps a bounded history, sim::SimConfig::history_steps).
   int lead_step = -1;
   int trail_step = -1;
   double lead_fraction = 0.0;  // Where along the lead swing (by distance) the foot is over it.
@@ -97,7 +101,7 @@ struct ActorRecord {
   double stance_yaw = 0.0;          // [rad]
   std::vector<Footstep> footsteps;  // In landing order, alternating feet.
   // How many footsteps of the walk came before footsteps[0]: 0 but for a bounded history
-  // (SimConfig::history_steps), which lets the earliest go, as it does the earliest root keys,
+  // (sim::SimConfig::history_steps), which lets the earliest go, as it does the earliest root keys,
   // decisions and crossings.
   int first_footstep = 0;
   std::vector<RootKey> root;  // First key at start_time_s, last at the final stop.
@@ -121,4 +125,4 @@ struct RunRecord {
 // The root's ground position and heading at time t (clamped to the record's span).
 RootKey RootAt(const ActorRecord& actor, double t);
 
-}  // namespace tauwalk::sim
+}  // namespace tauwalk::record

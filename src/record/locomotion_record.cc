@@ -1,11 +1,11 @@
-#include "tauwalk/sim/locomotion_record.h"
+#include "tauwalk/record/locomotion_record.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/root_motion.h"
+#include "tauwalk/record/root_motion.h"
 
-namespace tauwalk::sim {
+namespace tauwalk::record {
 
 const char* EndReasonName(EndReason r) {
   switch (r) {
@@ -38,4 +38,4 @@ RootKey RootAt(const ActorRecord& actor, double t) {
   return AdvanceRoot(a, b.yaw, b.t - a.t, t - a.t);
 }
 
-}  // namespace tauwalk::sim
+}  // namespace tauwalk::record
