@@ -195,7 +195,9 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
     if (!crowd.ok()) return m;  // The scene was validated: not reached.
     if (run == 0) m.setup_s = Seconds(begin);
     const auto read = [&]() -> const std::vector<Vec2>& {
-      for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = crowd->state(i).position;
+      for (std::uint32_t i = 0; i < positions.size(); ++i) {
+        positions[i] = crowd->state(ActorId(i)).position;
+      }
       return positions;
     };
     MeasureRun(

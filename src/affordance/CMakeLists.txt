@@ -1,3 +1,3 @@
 tauwalk_module(affordance
-  SOURCES affordance.cc
-  DEPENDS tauwalk::core tauwalk::body tauwalk::perception tauwalk::record)
+  SOURCES affordance.cc obstacle_verdicts.cc
+  DEPENDS tauwalk::core tauwalk::body tauwalk::world tauwalk::perception tauwalk::record)

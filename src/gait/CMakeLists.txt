@@ -1,3 +1,3 @@
 tauwalk_module(gait
-  SOURCES swing.cc footstep_planner.cc
-  DEPENDS tauwalk::core tauwalk::body tauwalk::world tauwalk::record)
+  SOURCES swing.cc footstep_planner.cc crossing_tracker.cc
+  DEPENDS tauwalk::core tauwalk::body tauwalk::world tauwalk::perception tauwalk::record)

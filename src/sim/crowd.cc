@@ -13,15 +13,32 @@
 namespace tauwalk::sim {
 
 struct Crowd::Impl {
-  Impl(const SimConfig& run_config, int threads) : config(run_config), pool(threads) {}
+  Impl(const SimConfig& run_config, int threads)
+      : config(run_config), pool(threads), workspaces(static_cast<std::size_t>(pool.threads())) {}
+
+  // Actor i's entries in the arrays below.
+  WalkerParts Parts(std::size_t i) {
+    return {&setups[i], &motions[i], &routes[i], &verdicts[i], &steerings[i], &gaits[i], &records[i]};
+  }
+  Walker WalkerAt(std::size_t i) { return Walker(Parts(i), *world, config); }
 
   const SimConfig config;  // The walkers refer to this copy.
+  const world::World* world = nullptr;
   std::optional<navigation::NavMesh> navmesh;
-  std::vector<Walker> walkers;
+  // One array per stage, one entry per actor in scene order: what every update reads (motions,
+  // the crowd's views) apart from what it seldom does (setups, records).
+  std::vector<WalkerMotion> motions;
+  std::vector<WalkerSetup> setups;
+  std::vector<navigation::RouteFollower> routes;
+  std::vector<affordance::ObstacleVerdicts> verdicts;
+  std::vector<steering::SteeringState> steerings;
+  std::vector<gait::CrossingTracker> gaits;
+  std::vector<record::ActorRecord> records;
   // Every actor as the others see it at the step's start, and hashed by place.
   std::vector<steering::Neighbour> crowd;
   CrowdGrid grid;
   StepPool pool;
+  std::vector<Workspace> workspaces;  // One per thread of the pool.
   // Fixed steps counted in integers, so that time does not drift with accumulated rounding.
   std::int64_t tick = 0;
   double t = 0.0;
@@ -77,12 +94,20 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
     if (!built.ok()) return built.errors();
     impl->navmesh.emplace(std::move(built).value());
   }
-  impl->walkers.reserve(scene.actors.size());
-  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
-    impl->walkers.emplace_back(ActorId(static_cast<std::uint32_t>(i)), scene.actors[i], bodies[i],
-                               world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
+  const std::size_t n = scene.actors.size();
+  impl->world = &world;
+  impl->motions.resize(n);
+  impl->setups.resize(n);
+  impl->routes.resize(n);
+  impl->verdicts.resize(n);
+  impl->steerings.resize(n);
+  impl->gaits.resize(n);
+  impl->records.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i], bodies[i],
+               world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
   }
-  impl->crowd.resize(impl->walkers.size());
+  impl->crowd.resize(n);
   // The ground the actors walk: those points and the obstacles between.
   if (!points.empty()) {
     Vec2 lo = points[0];
@@ -103,40 +128,48 @@ void Crowd::Step() {
   // Two phases: every actor's view at t is taken first, then each actor advances reading only
   // those views, the world and its own state, so that the result depends neither on the order in
   // which the actors are updated nor on how they are shared among threads.
-  auto view = [&s](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) s.crowd[i] = s.walkers[i].View(s.t);
+  auto view = [&s](std::size_t begin, std::size_t end, int) {
+    for (std::size_t i = begin; i < end; ++i) s.crowd[i] = s.WalkerAt(i).View(s.t);
   };
-  s.pool.Run(s.walkers.size(), view);
+  s.pool.Run(s.motions.size(), view);
   s.grid.Build(s.crowd, s.config.social.neighbour_range_m);
-  auto advance = [&s](std::size_t begin, std::size_t end) {
+  auto advance = [&s](std::size_t begin, std::size_t end, int thread) {
+    Workspace& work = s.workspaces[static_cast<std::size_t>(thread)];
     for (std::size_t i = begin; i < end; ++i) {
-      s.walkers[i].Tick(s.t, s.config.dt_s, s.crowd, s.grid, i);
+      const OthersView others{s.crowd, &s.grid, i};
+      s.WalkerAt(i).Tick(s.t, s.config.dt_s, others, work);
     }
   };
-  s.pool.Run(s.walkers.size(), advance);
-  s.done = static_cast<std::size_t>(
-      std::count_if(s.walkers.begin(), s.walkers.end(), [](const Walker& w) { return w.done(); }));
+  s.pool.Run(s.motions.size(), advance);
+  s.done = static_cast<std::size_t>(std::count_if(
+      s.motions.begin(), s.motions.end(), [](const WalkerMotion& m) { return m.phase == Phase::kDone; }));
   s.last_step_t = s.t;
   ++s.tick;
   s.t = static_cast<double>(s.tick) * s.config.dt_s;
 }
 
 double Crowd::time_s() const { return impl_->t; }
-std::size_t Crowd::size() const { return impl_->walkers.size(); }
+std::size_t Crowd::size() const { return impl_->motions.size(); }
 std::size_t Crowd::done_count() const { return impl_->done; }
 
-ActorState Crowd::state(std::size_t actor) const {
-  const steering::Neighbour view = impl_->walkers[actor].View(impl_->t);
-  return {view.position, view.velocity, impl_->walkers[actor].done()};
+ActorState Crowd::state(ActorId actor) const {
+  const Walker walker = impl_->WalkerAt(actor.index());
+  const steering::Neighbour view = walker.View(impl_->t);
+  return {view.position, view.velocity, walker.done()};
 }
 
-const record::ActorRecord& Crowd::record(std::size_t actor) const { return impl_->walkers[actor].record(); }
+const record::ActorRecord& Crowd::record(ActorId actor) const {
+  return impl_->records[actor.index()];
+}
 
 record::RunRecord Crowd::TakeRecord() {
   record::RunRecord run;
   run.dt_s = impl_->config.dt_s;
-  run.actors.reserve(impl_->walkers.size());
-  for (Walker& w : impl_->walkers) run.actors.push_back(w.TakeRecord(impl_->last_step_t));
+  run.actors.reserve(size());
+  for (std::size_t i = 0; i < size(); ++i) {
+    impl_->WalkerAt(i).Stop(impl_->last_step_t);
+    run.actors.push_back(std::move(impl_->records[i]));
+  }
   return run;
 }
 

@@ -18,7 +18,7 @@ StepPool::StepPool(int threads)
   workers_.reserve(static_cast<std::size_t>(threads_ - 1));
   for (int k = 1; k < threads_; ++k) {
     try {
-      workers_.emplace_back([this] { Work(); });
+      workers_.emplace_back([this, k] { Work(k); });
     } catch (const std::system_error&) {
       break;
     }
@@ -44,19 +44,19 @@ StepPool::~StepPool() {
   for (std::thread& w : workers_) w.join();
 }
 
-void StepPool::TakeChunks() {
+void StepPool::TakeChunks(int thread) {
   for (;;) {
     const std::size_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
     if (begin >= n_) return;
-    call_(job_, begin, std::min(begin + chunk_, n_));
+    call_(job_, begin, std::min(begin + chunk_, n_), thread);
   }
 }
 
-void StepPool::Work() {
+void StepPool::Work(int thread) {
   for (;;) {
     start_.arrive_and_wait();
     if (stop_) return;
-    TakeChunks();
+    TakeChunks(thread);
     done_.arrive_and_wait();
   }
 }
@@ -65,7 +65,7 @@ void StepPool::Dispatch(std::size_t n, void* job, Call call) {
   job_ = job;
   call_ = call;
   if (threads_ == 1) {
-    if (n > 0) call_(job_, 0, n);
+    if (n > 0) call_(job_, 0, n, 0);
     return;
   }
   n_ = n;
@@ -75,7 +75,7 @@ void StepPool::Dispatch(std::size_t n, void* job, Call call) {
                                    kLargestChunk);
   next_.store(0, std::memory_order_relaxed);
   start_.arrive_and_wait();
-  TakeChunks();
+  TakeChunks(0);
   done_.arrive_and_wait();
 }
 

@@ -20,20 +20,23 @@ class StepPool {
 
   int threads() const { return threads_; }
 
-  // Calls job(begin, end) over [0, n) in contiguous chunks, in parallel, and returns when every
-  // chunk is done. The threads take the chunks in turn as they finish the last, so that one left
+  // Calls job(begin, end, thread) over [0, n) in contiguous chunks, in parallel, and returns when
+  // every chunk is done; `thread` in [0, threads()) names the thread running the chunk (0: the
+  // caller's), for room kept per thread. The threads take the chunks in turn as they finish the last, so that one left
   // with the dearer actors does not hold the others up. `job` must be safe to run on the chunks at
   // once, in any order and on any thread.
   template <typename Job>
   void Run(std::size_t n, Job& job) {
-    Dispatch(n, &job, [](void* j, std::size_t b, std::size_t e) { (*static_cast<Job*>(j))(b, e); });
+    Dispatch(n, &job, [](void* j, std::size_t b, std::size_t e, int thread) {
+      (*static_cast<Job*>(j))(b, e, thread);
+    });
   }
 
  private:
-  using Call = void (*)(void*, std::size_t, std::size_t);
+  using Call = void (*)(void*, std::size_t, std::size_t, int);
   void Dispatch(std::size_t n, void* job, Call call);
-  void TakeChunks();
-  void Work();
+  void TakeChunks(int thread);
+  void Work(int thread);
 
   int threads_ = 1;
   std::vector<std::thread> workers_;

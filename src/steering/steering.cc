@@ -108,4 +108,43 @@ Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
   return current_heading;
 }
 
+std::optional<Vec2> KeepClearOfPlanned(const world::World& world, const Vec2& position,
+                                       const Vec2& current, const Vec2& heading,
+                                       double look_ahead_m, const body::Body& body,
+                                       const SteeringConfig& route,
+                                       std::vector<ObstacleId>& planned) {
+  world.QueryDisc(position, look_ahead_m + body.half_width() + route.side_clearance_m + 1.0,
+                  planned);
+  std::erase_if(planned, [&](ObstacleId id) { return !world.obstacle(id).planned; });
+  if (planned.empty()) return heading;
+  if (PathIsClear(world, planned, position, heading, look_ahead_m, body, route)) return heading;
+  bool clear = true;
+  const Vec2 kept =
+      ChooseHeading(world, planned, position, current, heading, look_ahead_m, body, route, &clear);
+  if (clear) return kept;
+  // Closer in than the route keeps (squeezed there by others): any heading the body fits by.
+  SteeringConfig squeezed_config = route;
+  squeezed_config.side_clearance_m = 0.05;
+  const Vec2 squeezed = ChooseHeading(world, planned, position, current, heading, look_ahead_m,
+                                      body, squeezed_config, &clear);
+  if (clear) return squeezed;
+  return std::nullopt;
+}
+
+bool TargetIsBeyondTurn(double yaw, const Vec2& to_target, double step_length_m,
+                        double max_turn_deg) {
+  const double distance = to_target.norm();
+  if (distance < 1e-6) return false;
+  const double full = DegToRad(max_turn_deg);
+  const double bearing =
+      std::acos(std::clamp(to_target.dot(YawToDirection(yaw)) / distance, -1.0, 1.0));
+  if (bearing <= full) return false;
+  // Behind the walker (past a right angle), however far.
+  if (bearing > kPi / 2) return true;
+  // The circle a walk at normal steps turns on, each step turning the most it may: a target at
+  // `bearing` lies inside it nearer than its chord 2 r sin(bearing).
+  const double turning_radius = step_length_m / (2.0 * std::sin(0.5 * full));
+  return distance < 2.0 * turning_radius * std::sin(bearing);
+}
+
 }  // namespace tauwalk::steering

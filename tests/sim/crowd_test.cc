@@ -50,25 +50,25 @@ TEST(CrowdTest, SteppedByHandItGivesWhatSimulateGives) {
   Result<Crowd> crowd = Crowd::Create(scene, world, config);
   ASSERT_TRUE(crowd.ok());
   EXPECT_EQ(crowd->size(), 1u);
-  const Vec2 start = crowd->state(0).position;
+  const Vec2 start = crowd->state(ActorId(0)).position;
   int steps = 0;
   while (!crowd->all_done()) {
     crowd->Step();
     ++steps;
     if (steps == 600) {
       // Ten seconds in: on its way along the street (+x), not done.
-      EXPECT_GT(crowd->state(0).position.x(), start.x() + 8.0);
-      EXPECT_GT(crowd->state(0).velocity.x(), 0.5);
-      EXPECT_FALSE(crowd->state(0).done);
+      EXPECT_GT(crowd->state(ActorId(0)).position.x(), start.x() + 8.0);
+      EXPECT_GT(crowd->state(ActorId(0)).velocity.x(), 0.5);
+      EXPECT_FALSE(crowd->state(ActorId(0)).done);
       // Its record so far: the footstep under way lands after now, from where the last landed.
-      const record::ActorRecord& so_far = crowd->record(0);
+      const record::ActorRecord& so_far = crowd->record(ActorId(0));
       ASSERT_GE(so_far.footsteps.size(), 2u);
       EXPECT_GT(so_far.footsteps.back().land_s, crowd->time_s());
       EXPECT_LE(so_far.footsteps.back().lift_s, crowd->time_s());
       EXPECT_EQ(so_far.footsteps.back().from, so_far.footsteps[so_far.footsteps.size() - 3].to);
     }
   }
-  EXPECT_TRUE(crowd->state(0).done);
+  EXPECT_TRUE(crowd->state(ActorId(0)).done);
   EXPECT_NEAR(crowd->time_s(), steps * config.dt_s, 1e-9);
   record::RunRecord by_hand = crowd->TakeRecord();
   by_hand.scene_name = scene.name;
@@ -114,10 +114,10 @@ TEST(CrowdTest, ABoundedHistoryWalksTheSameAndKeepsTheLastSteps) {
   while (!whole->all_done()) {
     whole->Step();
     bounded->Step();
-    for (std::size_t i = 0; i < whole->size(); ++i) {
-      ASSERT_EQ(bounded->state(i).position, whole->state(i).position)
+    for (std::uint32_t i = 0; i < whole->size(); ++i) {
+      ASSERT_EQ(bounded->state(ActorId(i)).position, whole->state(ActorId(i)).position)
           << "actor " << i << " at " << whole->time_s() << " s";
-      ASSERT_LE(bounded->record(i).footsteps.size(), 2u * kShortestHistorySteps + 8);
+      ASSERT_LE(bounded->record(ActorId(i)).footsteps.size(), 2u * kShortestHistorySteps + 8);
     }
   }
   EXPECT_TRUE(bounded->all_done());

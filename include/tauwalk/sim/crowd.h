@@ -46,11 +46,11 @@ class Crowd {
   std::size_t size() const;
   std::size_t done_count() const;
   bool all_done() const { return done_count() == size(); }
-  ActorState state(std::size_t actor) const;
+  ActorState state(ActorId actor) const;
   // What the actor has done so far: its footsteps up to the one under way (planned when it
   // lifted), root keys, decisions and crossings -- all of them, or the last with a bounded history
   // (SimConfig::history_steps). Valid until the next Step.
-  const record::ActorRecord& record(std::size_t actor) const;
+  const record::ActorRecord& record(ActorId actor) const;
 
   // The record of every actor up to now (an actor still walking ends where the last step began);
   // call once, last.

@@ -3,6 +3,7 @@
 // from route planning around large, known obstacles.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,22 @@ struct SteeringConfig {
   double waypoint_radius_m = 0.5;
   // Kept between the feet and a low obstacle (below the knee) that is walked around. [m] [>= 0]
   double low_obstacle_margin_m = 0.10;
+};
+
+// What the steering stage remembers of one walker from one step to the next.
+struct SteeringState {
+  // The side of the detour under way around what it walks around (ChooseHeading's `side`):
+  // +1 left, -1 right, 0 none.
+  int detour_side = 0;
+  // Among others (among_others.h): the way out being turned to, while it stays safe. [unit]
+  std::optional<Vec2> way_out;
+  double waiting_since_s = -1.0;  // When the present wait began; < 0 while walking. [s]
+
+  // It walks on: the wait, and any way out, are over.
+  void WalkOn() {
+    waiting_since_s = -1.0;
+    way_out.reset();
+  }
 };
 
 // How far the walking line must stay from an obstacle: the body's side plus side_clearance_m for an
@@ -50,5 +67,22 @@ Vec2 ChooseHeading(const world::World& world, std::span<const ObstacleId> avoid,
                    const Vec2& position, const Vec2& current_heading, const Vec2& target_direction,
                    double look_ahead_m, const body::Body& body, const SteeringConfig& config,
                    bool* clear = nullptr, int* side = nullptr);
+
+// `heading`, or the nearest heading to it within `route.max_turn_per_step_deg` of `current` whose
+// next `look_ahead_m` keep `route`'s clearance from the planned obstacles (those the route was
+// planned around: the walk rounds the route's corners and turns for others, and must keep the
+// route's clearance from them too), or failing that keep the body clear of them; none when no
+// heading does. `planned` is caller-owned room, reused.
+std::optional<Vec2> KeepClearOfPlanned(const world::World& world, const Vec2& position,
+                                       const Vec2& current, const Vec2& heading,
+                                       double look_ahead_m, const body::Body& body,
+                                       const SteeringConfig& route,
+                                       std::vector<ObstacleId>& planned);
+
+// Whether a target `to_target` away, for a walker facing `yaw`, lies inside the circle its walk
+// turns on at normal steps of `step_length_m`, each turning `max_turn_deg`: or behind it. People
+// turn on the spot for such a target rather than walk a loop.
+bool TargetIsBeyondTurn(double yaw, const Vec2& to_target, double step_length_m,
+                        double max_turn_deg);
 
 }  // namespace tauwalk::steering
