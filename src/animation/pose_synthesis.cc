@@ -357,7 +357,7 @@ class SupportTrack {
     if (t <= landings_.front().t || t >= last_land_) {
       const bool start = t <= landings_.front().t;
       const Landing& l = start ? landings_.front() : landings_.back();
-      p.side = l.foot == record::Foot::kLeft ? 1.0 : -1.0;
+      p.side = record::SideSign(l.foot);
       return p;
     }
     const auto next = std::upper_bound(landings_.begin(), landings_.end(), t,
@@ -365,7 +365,7 @@ class SupportTrack {
     const Landing& a = *(next - 1);
     const Landing& b = *next;
     p.u = Clamp01((t - a.t) / std::max(b.t - a.t, 1e-6));
-    p.side = a.foot == record::Foot::kLeft ? 1.0 : -1.0;
+    p.side = record::SideSign(a.foot);
     p.envelope = SmoothStep((t - landings_.front().t) / (first_land_ - landings_.front().t)) *
                  (1.0 - SmoothStep((t - second_last_land_) / (last_land_ - second_last_land_)));
     // The leg that has just landed is forward; by the next landing it is back.

@@ -16,9 +16,6 @@ constexpr double kLineOverMarginM = 0.05;
 // Room for the obstacles being stepped over at once: they come a few at a time.
 constexpr std::size_t kHurdlesReserved = 8;
 
-double SideSign(record::Foot f) { return f == record::Foot::kLeft ? 1.0 : -1.0; }
-int FootIndex(record::Foot f) { return f == record::Foot::kLeft ? 0 : 1; }
-
 }  // namespace
 
 CrossingTracker::CrossingTracker(std::size_t obstacles) : swung_over_(obstacles, false) {
@@ -74,7 +71,7 @@ void CrossingTracker::CollectHurdles(const StepStart& start, std::span<const Obs
         const std::optional<perception::Percept> q = perception::PerceiveObstacle(
             world.obstacle(id), line_before, line_now, dt, 0.0, perception);
         const bool on_line = q && q->in_path && q->tau_s && q->tau_far_s;
-        memory->middle[FootIndex(foot)] = on_line ? approach * 0.5 * (*q->tau_s + *q->tau_far_s)
+        memory->middle[record::FootIndex(foot)] = on_line ? approach * 0.5 * (*q->tau_s + *q->tau_far_s)
                                                   : 0.5 * (memory->near + memory->far);
       }
     }
@@ -87,8 +84,8 @@ void CrossingTracker::CollectHurdles(const StepStart& start, std::span<const Obs
     h.obstacle = id;
     h.near = memory->near - walked - foot_along;
     h.far = memory->far - walked - foot_along;
-    h.middle[0] = memory->middle[FootIndex(start.last_landed)] - walked - foot_along;
-    h.middle[1] = memory->middle[FootIndex(record::Other(start.last_landed))] - walked - foot_along;
+    h.middle[0] = memory->middle[record::FootIndex(start.last_landed)] - walked - foot_along;
+    h.middle[1] = memory->middle[record::FootIndex(record::Other(start.last_landed))] - walked - foot_along;
     // Insertion keeps both lists ordered by distance (there are only a few hurdles at a time).
     const auto at = std::find_if(keep_out_.begin(), keep_out_.end(),
                                  [&](const Hurdle& k) { return k.near > h.near; });
@@ -123,9 +120,9 @@ double CrossingTracker::LateralOffset(record::Foot foot, int footfall,
                                       const body::Body& body) const {
   if (lock_ && lock_->narrow && footfall >= lock_->lead_landing - 2 &&
       footfall <= lock_->lead_landing + 1) {
-    return lock_->lateral_centre + SideSign(foot) * lock_->lateral_half;
+    return lock_->lateral_centre + record::SideSign(foot) * lock_->lateral_half;
   }
-  return 0.5 * body.step_width * SideSign(foot);
+  return 0.5 * body.step_width * record::SideSign(foot);
 }
 
 StepLengthChoice CrossingTracker::ChooseStepLength(const StepStart& start,

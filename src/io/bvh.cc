@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -373,12 +374,11 @@ class Parser {
   BvhAnimation result_;
 };
 
-}  // namespace
-
-std::string BvhToText(const Skeleton& skeleton, const Clip& clip) {
+// Writes the HIERARCHY section and returns the joints in the order it wrote them: depth first from
+// the root, the order of the channels on every motion line.
+std::vector<int> AppendHierarchy(const Skeleton& skeleton, std::string& out) {
   const std::size_t n = skeleton.joints.size();
   TAUWALK_ASSERT(n > 0 && skeleton.joints[0].parent == -1);
-  TAUWALK_ASSERT(clip.fps > 0.0 && std::isfinite(clip.fps));
   std::vector<std::vector<int>> children(n);
   for (std::size_t i = 1; i < n; ++i) {
     const int parent = skeleton.joints[i].parent;
@@ -389,7 +389,7 @@ std::string BvhToText(const Skeleton& skeleton, const Clip& clip) {
   // Depth-first order from the root: the order joints appear in the file, and so in motion lines.
   std::vector<int> order;
   order.reserve(n);
-  std::string out = "HIERARCHY\n";
+  out += "HIERARCHY\n";
   // Explicit stack of (joint, next child to visit), so a deep chain cannot overflow the call stack.
   std::vector<std::pair<int, std::size_t>> stack{{0, 0}};
   while (!stack.empty()) {
@@ -440,7 +440,13 @@ std::string BvhToText(const Skeleton& skeleton, const Clip& clip) {
     stack.pop_back();
   }
   TAUWALK_ASSERT(order.size() == n);  // one root: every joint reached from joint 0
+  return order;
+}
 
+// Writes the MOTION section: one line per frame, the root position then each joint's rotation as
+// Z, X, Y angles in `order`, each chosen nearest the last frame's so that the curves stay smooth.
+void AppendMotion(const Clip& clip, std::span<const int> order, std::string& out) {
+  const std::size_t n = order.size();
   out += "MOTION\nFrames: ";
   out += std::to_string(clip.frames.size());
   out += "\nFrame Time: ";
@@ -465,6 +471,15 @@ std::string BvhToText(const Skeleton& skeleton, const Clip& clip) {
     out.append(line, 1);
     out += '\n';
   }
+}
+
+}  // namespace
+
+std::string BvhToText(const Skeleton& skeleton, const Clip& clip) {
+  TAUWALK_ASSERT(clip.fps > 0.0 && std::isfinite(clip.fps));
+  std::string out;
+  const std::vector<int> order = AppendHierarchy(skeleton, out);
+  AppendMotion(clip, order, out);
   return out;
 }
 

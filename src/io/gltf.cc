@@ -436,6 +436,49 @@ void AddObstacle(const world::Obstacle& o, std::array<int, 3>& materials, GlbBui
   b.AddNode(std::move(node), /*at_root=*/true);
 }
 
+// Adds a clip's channels to the model's one animation: one shared time accessor; the root's
+// translation; every joint's rotation. The skeleton's n joints are nodes from `first_joint` on.
+void AddActorAnimation(const animation::Clip& clip, std::size_t n, int first_joint,
+                       GlbBuilder& b) {
+  const std::size_t frames = clip.frames.size();
+  std::vector<float> times(frames);
+  for (std::size_t f = 0; f < frames; ++f) times[f] = F(static_cast<double>(f) / clip.fps);
+  tinygltf::Animation& anim = b.model().animations.at(0);
+  const int input = b.AddFloats(times, TINYGLTF_TYPE_SCALAR, 1, 0, /*with_bounds=*/true);
+  const auto add_channel = [&](const std::vector<float>& values, int type, int components, int node,
+                               const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = b.AddFloats(values, type, components, 0, false);
+    sampler.interpolation = "LINEAR";
+    anim.samplers.push_back(std::move(sampler));
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(anim.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = path;
+    anim.channels.push_back(std::move(channel));
+  };
+  std::vector<float> values;
+  values.reserve(3 * frames);
+  for (const animation::Pose& pose : clip.frames) {
+    for (int k = 0; k < 3; ++k) values.push_back(F(pose.root_position[k]));
+  }
+  add_channel(values, TINYGLTF_TYPE_VEC3, 3, first_joint, "translation");
+  for (std::size_t j = 0; j < n; ++j) {
+    values.clear();
+    Eigen::Vector4d previous = Eigen::Vector4d::Zero();
+    for (const animation::Pose& pose : clip.frames) {
+      // Unit length, and on the same side of the 4-sphere as the previous key: q and -q are the
+      // same rotation, but an interpolating reader would otherwise swing the long way round.
+      Eigen::Vector4d q = pose.rotations[j].coeffs().normalized();  // (x, y, z, w)
+      if (q.dot(previous) < 0.0) q = -q;
+      previous = q;
+      for (int k = 0; k < 4; ++k) values.push_back(F(q[k]));
+    }
+    add_channel(values, TINYGLTF_TYPE_VEC4, 4, first_joint + static_cast<int>(j), "rotation");
+  }
+}
+
 // Adds the actor's nodes, skin and body, and its channels to the model's one animation.
 void AddActor(const GltfActor& actor, int material, GlbBuilder& b) {
   const auto& joints = actor.skeleton.joints;
@@ -481,45 +524,7 @@ void AddActor(const GltfActor& actor, int material, GlbBuilder& b) {
   body.skin = static_cast<int>(b.model().skins.size()) - 1;
   b.AddNode(std::move(body), /*at_root=*/true);
 
-  // The animation: one shared time accessor; the root's translation; every joint's rotation.
-  const animation::Clip& clip = actor.clip;
-  const std::size_t frames = clip.frames.size();
-  std::vector<float> times(frames);
-  for (std::size_t f = 0; f < frames; ++f) times[f] = F(static_cast<double>(f) / clip.fps);
-  tinygltf::Animation& anim = b.model().animations.at(0);
-  const int input = b.AddFloats(times, TINYGLTF_TYPE_SCALAR, 1, 0, /*with_bounds=*/true);
-  const auto add_channel = [&](const std::vector<float>& values, int type, int components, int node,
-                               const char* path) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = input;
-    sampler.output = b.AddFloats(values, type, components, 0, false);
-    sampler.interpolation = "LINEAR";
-    anim.samplers.push_back(std::move(sampler));
-    tinygltf::AnimationChannel channel;
-    channel.sampler = static_cast<int>(anim.samplers.size()) - 1;
-    channel.target_node = node;
-    channel.target_path = path;
-    anim.channels.push_back(std::move(channel));
-  };
-  std::vector<float> values;
-  values.reserve(3 * frames);
-  for (const animation::Pose& pose : clip.frames) {
-    for (int k = 0; k < 3; ++k) values.push_back(F(pose.root_position[k]));
-  }
-  add_channel(values, TINYGLTF_TYPE_VEC3, 3, first_joint, "translation");
-  for (std::size_t j = 0; j < n; ++j) {
-    values.clear();
-    Eigen::Vector4d previous = Eigen::Vector4d::Zero();
-    for (const animation::Pose& pose : clip.frames) {
-      // Unit length, and on the same side of the 4-sphere as the previous key: q and -q are the
-      // same rotation, but an interpolating reader would otherwise swing the long way round.
-      Eigen::Vector4d q = pose.rotations[j].coeffs().normalized();  // (x, y, z, w)
-      if (q.dot(previous) < 0.0) q = -q;
-      previous = q;
-      for (int k = 0; k < 4; ++k) values.push_back(F(q[k]));
-    }
-    add_channel(values, TINYGLTF_TYPE_VEC4, 4, first_joint + static_cast<int>(j), "rotation");
-  }
+  AddActorAnimation(actor.clip, n, first_joint, b);
 }
 
 }  // namespace

@@ -42,8 +42,6 @@ double IdFraction(const std::string& id) {
   return static_cast<double>(h >> 11) / 9007199254740992.0;  // 2^53
 }
 
-int FootIndex(record::Foot f) { return f == record::Foot::kLeft ? 0 : 1; }
-
 // Along a polyline. [m]
 double PolylineLength(std::span<const Vec2> points) {
   double length = 0.0;
@@ -262,7 +260,7 @@ void Walker::Start(double t) {
 
 void Walker::OnFootfall(double t) {
   const record::Foot landed = record::Other(m_.last_landed);
-  m_.planted[FootIndex(landed)] = record_.footsteps.back().to;
+  m_.planted[record::FootIndex(landed)] = record_.footsteps.back().to;
   m_.last_landed = landed;
   ++m_.footfalls;
   gait_.Landed();

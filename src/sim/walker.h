@@ -163,6 +163,16 @@ class Walker {
   void GatherNeighbours(const record::RootKey& root);
   // Lets go what is walked around and no longer in the way, and what both feet are past.
   void LetGoPassedObstacles(const record::RootKey& root, const Heading& h);
+  // How the coming step goes: its duration and the pelvis' speed, and where its foot lands when
+  // that is not a step ahead of the pelvis (the last step, the closing one). Sets the phase.
+  struct Stride {
+    double duration = 0.0;           // [s]
+    double speed = 0.0;              // Of the pelvis. [m/s]
+    bool explicit_landing = false;   // The foot lands `land_along` ahead of the pelvis now.
+    double land_along = 0.0;         // [m]
+  };
+  Stride ChooseStride(double t, const record::RootKey& root, const Heading& h, double foot_along);
+  // Starts the coming step: its root segment and its footstep.
   void CommitStep(double t, record::RootKey root, const Heading& h);
 
   const WalkerSetup& setup_;

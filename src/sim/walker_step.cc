@@ -22,8 +22,6 @@ constexpr double kNormalHoldEnd = 0.7;
 // turn slows it with the square of the turn.
 constexpr double kTurnSlowing = 0.2;
 
-int FootIndex(record::Foot f) { return f == record::Foot::kLeft ? 0 : 1; }
-
 }  // namespace
 
 // The heading of the coming step, as the stages shape it.
@@ -257,23 +255,17 @@ void Walker::GatherNeighbours(const record::RootKey& root) {
   for (const std::uint32_t i : near_ids) neighbours.push_back(crowd[i]);
 }
 
-void Walker::CommitStep(double t, record::RootKey root, const Heading& h) {
+Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const Heading& h,
+                                   double foot_along) {
   const Vec2& heading = h.heading;
-  const double yaw = DirectionToYaw(heading);
-  const record::Foot swing_foot = record::Other(m_.last_landed);
-  const Vec2 planted = m_.planted[FootIndex(m_.last_landed)];
-  const double foot_along = (planted - root.position).dot(heading);
   // How far ahead of the pelvis the foot lands: half a step, so that the pelvis is midway between
   // the feet at each heel strike.
   const double reach = kLandingReachSteps * body_.step_length;
   const double nominal = body_.step_length;
   const double v = body_.speed;
-
-  double step_length = nominal;
-  double duration = 0.0;
-  double speed = v;
-  double land_along = 0.0;  // Landing foot centre along `heading` from the root now.
-  bool explicit_landing = false;
+  Stride stride;
+  stride.speed = v;
+  double step_length = nominal;  // Along `heading`, from the planted foot. [m]
 
   const Vec2& destination = route_.destination();
   const double goal_along = (destination - root.position).dot(heading);
@@ -289,32 +281,31 @@ void Walker::CommitStep(double t, record::RootKey root, const Heading& h) {
       (goal_is_close && remaining < kShortestFinalStep * nominal)) {
     // The other foot closes beside the last one; the pelvis settles between them.
     m_.phase = Phase::kClosingStep;
-    explicit_landing = true;
-    land_along = foot_along;
-    duration = body_.step_time;
+    stride.explicit_landing = true;
+    stride.land_along = foot_along;
+    stride.duration = body_.step_time;
     // Standing already, the feet turn the walker where it stands.
-    speed = m_.footfalls == 0 ? 0.0 : std::max(0.0, foot_along) / duration;
-    step_length = 0.0;
+    stride.speed = m_.footfalls == 0 ? 0.0 : std::max(0.0, foot_along) / stride.duration;
   } else if (goal_is_close) {
     // The last step lands a foot level with the goal.
     m_.phase = Phase::kFinalStep;
-    explicit_landing = true;
+    stride.explicit_landing = true;
     step_length = remaining;
-    land_along = goal_along;
+    stride.land_along = goal_along;
     // At the pace chosen for the others around, as any step.
-    duration = step_length / (h.speed_fraction * v);
-    speed = std::max(0.0, goal_along - reach) / duration;
+    stride.duration = step_length / (h.speed_fraction * v);
+    stride.speed = std::max(0.0, goal_along - reach) / stride.duration;
   } else if (m_.footfalls == 0) {
     // Gait initiation: the pelvis starts from rest and covers what is left of the first step after
     // the reach, so the first foot lands one normal step ahead of the stance.
-    duration = body_.step_time;
-    speed = (nominal - reach) / duration;
+    stride.duration = body_.step_time;
+    stride.speed = (nominal - reach) / stride.duration;
   } else if (h.speed_fraction < 1.0) {
     // Slower for another walker: a shorter step at the body's walk ratio (step length grows with
     // the square root of speed, body.h).
-    speed = h.speed_fraction * v;
+    stride.speed = h.speed_fraction * v;
     step_length = nominal * std::sqrt(h.speed_fraction);
-    duration = step_length / speed;
+    stride.duration = step_length / stride.speed;
   } else {
     gait::StepStart start;
     start.eye_before = RootAtTime(t - config_.dt_s).position;
@@ -331,26 +322,38 @@ void Walker::CommitStep(double t, record::RootKey root, const Heading& h) {
                                   record_.decisions);
     }
     step_length = choice.length_m;
-    duration = step_length / v;
+    stride.duration = step_length / v;
   }
+  return stride;
+}
+
+void Walker::CommitStep(double t, record::RootKey root, const Heading& h) {
+  const Vec2& heading = h.heading;
+  const double yaw = DirectionToYaw(heading);
+  const record::Foot swing_foot = record::Other(m_.last_landed);
+  const Vec2 planted = m_.planted[record::FootIndex(m_.last_landed)];
+  const double foot_along = (planted - root.position).dot(heading);
+  const Stride stride = ChooseStride(t, root, h, foot_along);
+  const double duration = stride.duration;
+  const double reach = kLandingReachSteps * body_.step_length;
 
   if (m_.phase != Phase::kClosingStep) steering_.WalkOn();  // Walking on: the wait is over.
-  root.speed = speed;
+  root.speed = stride.speed;
   SetSegment(root, yaw, duration);
   record_.root.push_back(root);
   m_.segment_end_position = m_.root.At(duration).position;
 
   record::Footstep step;
   step.foot = swing_foot;
-  step.from = m_.planted[FootIndex(swing_foot)];
+  step.from = m_.planted[record::FootIndex(swing_foot)];
   // The swinging foot last landed two footsteps ago (footsteps alternate), or stands in the stance.
   const std::size_t count = record_.footsteps.size();
   step.from_yaw = count >= 2 ? record_.footsteps[count - 2].to_yaw : record_.stance_yaw;
   const Vec2 end_heading = YawToDirection(yaw);
   const Vec2 lateral =
       gait_.LateralOffset(swing_foot, m_.footfalls + 1, body_) * LeftOf(end_heading);
-  if (explicit_landing) {
-    step.to = root.position + land_along * heading + lateral;
+  if (stride.explicit_landing) {
+    step.to = root.position + stride.land_along * heading + lateral;
   } else {
     step.to = m_.segment_end_position + reach * end_heading + lateral;
   }

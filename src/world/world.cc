@@ -83,6 +83,13 @@ World::World(const scene::SceneDesc& scene) {
   grid_w_ = int(columns(cell, extent.x()));
   grid_h_ = int(columns(cell, extent.y()));
 
+  FillCells(false, cells_, cell_items_);
+  FillCells(true, unplanned_cells_, unplanned_items_);
+}
+
+void World::FillCells(bool unplanned_only, std::vector<Cell>& cells,
+                      std::vector<ObstacleId>& items) const {
+  const std::size_t n = obstacles_.size();
   // Compressed rows: count the items per cell, turn counts into offsets, then fill in id order,
   // which leaves every cell's items sorted by id.
   const auto cell_range = [this](const Bounds& b, int& x0, int& x1, int& z0, int& z1) {
@@ -91,43 +98,36 @@ World::World(const scene::SceneDesc& scene) {
     z0 = CellIndex(b.lo.y(), grid_origin_.y(), cell_size_, grid_h_);
     z1 = CellIndex(b.hi.y(), grid_origin_.y(), cell_size_, grid_h_);
   };
-  // Every obstacle, and the unplanned ones alone (what a walker following a planned route still
-  // has to perceive).
-  const auto build = [&](bool unplanned_only, std::vector<Cell>& cells,
-                         std::vector<ObstacleId>& items) {
-    cells.assign(std::size_t(grid_w_) * std::size_t(grid_h_), Cell{});
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (unplanned_only && obstacles_[i].planned) continue;
-      int x0, x1, z0, z1;
-      cell_range(bounds_[i], x0, x1, z0, z1);
-      for (int z = z0; z <= z1; ++z) {
-        for (int x = x0; x <= x1; ++x) ++cells[std::size_t(z) * grid_w_ + x].count;
-      }
-      total += std::size_t(x1 - x0 + 1) * std::size_t(z1 - z0 + 1);
+  cells.assign(std::size_t(grid_w_) * std::size_t(grid_h_), Cell{});
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (unplanned_only && obstacles_[i].planned) continue;
+    int x0, x1, z0, z1;
+    cell_range(bounds_[i], x0, x1, z0, z1);
+    for (int z = z0; z <= z1; ++z) {
+      for (int x = x0; x <= x1; ++x) ++cells[std::size_t(z) * grid_w_ + x].count;
     }
-    TAUWALK_ASSERT(total <= std::numeric_limits<std::uint32_t>::max());
-    std::uint32_t offset = 0;
-    for (Cell& c : cells) {
-      c.first = offset;
-      offset += c.count;
-      c.count = 0;
-    }
-    items.resize(total);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (unplanned_only && obstacles_[i].planned) continue;
-      int x0, x1, z0, z1;
-      cell_range(bounds_[i], x0, x1, z0, z1);
-      for (int z = z0; z <= z1; ++z) {
-        for (int x = x0; x <= x1; ++x) {
-          Cell& c = cells[std::size_t(z) * grid_w_ + x];
-          items[c.first + c.count++] = obstacles_[i].id;
-        }
+    total += std::size_t(x1 - x0 + 1) * std::size_t(z1 - z0 + 1);
+  }
+  TAUWALK_ASSERT(total <= std::numeric_limits<std::uint32_t>::max());
+  std::uint32_t offset = 0;
+  for (Cell& c : cells) {
+    c.first = offset;
+    offset += c.count;
+    c.count = 0;
+  }
+  items.resize(total);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (unplanned_only && obstacles_[i].planned) continue;
+    int x0, x1, z0, z1;
+    cell_range(bounds_[i], x0, x1, z0, z1);
+    for (int z = z0; z <= z1; ++z) {
+      for (int x = x0; x <= x1; ++x) {
+        Cell& c = cells[std::size_t(z) * grid_w_ + x];
+        items[c.first + c.count++] = obstacles_[i].id;
       }
     }
-  };
-  build(false, cells_, cell_items_);
-  build(true, unplanned_cells_, unplanned_items_);
+  }
 }
 
 const Obstacle& World::obstacle(ObstacleId id) const {

@@ -17,6 +17,10 @@ namespace tauwalk::record {
 enum class Foot : std::uint8_t { kLeft, kRight };
 inline Foot Other(Foot f) { return f == Foot::kLeft ? Foot::kRight : Foot::kLeft; }
 inline const char* FootName(Foot f) { return f == Foot::kLeft ? "left" : "right"; }
+// 0 for the left foot, 1 for the right: the index of per-foot pairs (planted feet, foot lines).
+inline int FootIndex(Foot f) { return f == Foot::kLeft ? 0 : 1; }
+// +1 for the left foot, -1 for the right: the side of the walking line it is on.
+inline double SideSign(Foot f) { return f == Foot::kLeft ? 1.0 : -1.0; }
 
 // One swing of one foot, from lift-off to landing. Positions are the foot centre on the ground (the
 // midpoint of the ankle and the ball of the foot, DESIGN.md).

@@ -48,6 +48,11 @@ class World {
     Vec2 lo = Vec2::Zero();
     Vec2 hi = Vec2::Zero();
   };
+  // The grid's cells as compressed rows: every obstacle, or the unplanned ones alone (what a
+  // walker following a planned route still has to perceive).
+  void FillCells(bool unplanned_only, std::vector<Cell>& cells,
+                 std::vector<ObstacleId>& items) const;
+
   std::vector<Obstacle> obstacles_;
   std::vector<Bounds> bounds_;       // per obstacle, by id
   std::vector<ObstacleId> by_name_;  // ids sorted by (name, id), for Find
