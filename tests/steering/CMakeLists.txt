@@ -1,1 +1,2 @@
-tauwalk_test(steering_test SOURCES steering_test.cc social_test.cc DEPENDS tauwalk::steering)
+tauwalk_test(steering_test SOURCES steering_test.cc social_test.cc among_others_test.cc
+             DEPENDS tauwalk::steering tauwalk::body)
