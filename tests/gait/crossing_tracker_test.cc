@@ -39,8 +39,6 @@ scene::SceneDesc SceneOf(std::vector<scene::ObstacleDesc> obstacles) {
   return s;
 }
 
-int FootIndex(record::Foot f) { return f == record::Foot::kLeft ? 0 : 1; }
-
 // A walker walking along z = 0, stepping over `hurdles`, one footfall at a time.
 struct Walk {
   explicit Walk(const world::World& w) : world(w), tracker(w.obstacles().size()) {
@@ -59,18 +57,18 @@ struct Walk {
     start.eye_now = {pelvis, 0.0};
     start.heading = kHeading;
     start.dt_s = kDt;
-    start.foot_along_m = (planted[FootIndex(last_landed)] - start.eye_now).dot(kHeading);
+    start.foot_along_m = (planted[record::FootIndex(last_landed)] - start.eye_now).dot(kHeading);
     start.last_landed = last_landed;
     start.footfalls = footfalls;
     const StepLengthChoice choice =
         tracker.ChooseStepLength(start, hurdles, world, body, config, perception);
     if (choice.walk_around) return choice;
     const record::Foot swing = record::Other(last_landed);
-    const Vec2 planted_now = planted[FootIndex(last_landed)];
+    const Vec2 planted_now = planted[record::FootIndex(last_landed)];
     pelvis += choice.length_m;
     record::Footstep step;
     step.foot = swing;
-    step.from = planted[FootIndex(swing)];
+    step.from = planted[record::FootIndex(swing)];
     step.to = Vec2(pelvis + kHalfStepsReach * body.step_length, 0.0) +
               tracker.LateralOffset(swing, footfalls + 1, body) * LeftOf(kHeading);
     step.apex_m = config.normal_clearance_over_leg * body.leg_length;
@@ -80,7 +78,7 @@ struct Walk {
     record.footsteps.push_back(step);
     tracker.StepPlanned((step.to - planted_now).dot(kHeading));
     // The footfall.
-    planted[FootIndex(swing)] = step.to;
+    planted[record::FootIndex(swing)] = step.to;
     last_landed = swing;
     ++footfalls;
     tracker.Landed();
