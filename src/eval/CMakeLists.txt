@@ -1,4 +1,5 @@
 tauwalk_module(eval
-  SOURCES metrics.cc animation_metrics.cc steerbench.cc
+  SOURCES metrics.cc animation_metrics.cc steerbench.cc realism.cc
   DEPENDS tauwalk::core tauwalk::scene tauwalk::world tauwalk::record tauwalk::gait tauwalk::animation
-          tauwalk::affordance)
+          tauwalk::affordance
+  PRIVATE_DEPENDS fmt::fmt)

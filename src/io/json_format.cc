@@ -6,9 +6,6 @@ namespace tauwalk::io::internal {
 namespace {
 
 constexpr int kIndent = 2;
-// Beyond this the product with 1e6 would lose the integer part's precision anyway (2^53 / 1e6 is
-// about 9e9); leave such values as they are rather than overflow.
-constexpr double kMaxRoundable = 1e15;
 
 std::string Scalar(const Json& json) {
   return json.dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -80,12 +77,6 @@ void Write(const Json& json, int depth, std::string& out) {
 }
 
 }  // namespace
-
-double Round6(double x) {
-  if (!std::isfinite(x) || std::abs(x) >= kMaxRoundable) return x;
-  const double rounded = std::round(x * 1e6) / 1e6;
-  return rounded == 0.0 ? 0.0 : rounded;
-}
 
 Json Number(double x) { return Json(Round6(x)); }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tauwalk/core/rounding.h"
 #include "tauwalk/core/vec.h"
 #include "tauwalk/eval/metrics.h"
 
@@ -12,11 +13,8 @@ namespace tauwalk::io::internal {
 
 using Json = nlohmann::ordered_json;  // Keys stay in insertion order: the order is the format.
 
-// Rounds to the nearest multiple of 1e-6 (a micrometre, a microsecond). -0 becomes 0; non-finite
-// values pass through (and are written as null).
-double Round6(double x);
-
-// A rounded number as JSON.
+// A number rounded by tauwalk::Round6 (core/rounding.h) as JSON; non-finite values are written as
+// null.
 Json Number(double x);
 
 // A ground position as [x, z], rounded.

@@ -1,7 +1,11 @@
 #include "tauwalk/io/metrics_json.h"
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "io/json_format.h"
@@ -254,6 +258,290 @@ std::string MetricsToJson(const eval::RunMetrics& metrics,
   json["actors"] = std::move(actors);
   if (steerbench != nullptr) json["steerbench"] = SteerBenchJson(*steerbench);
   return internal::Dump(json);
+}
+
+namespace {
+
+// Reads a parsed metrics.json, collecting an error (with its JSON path) for every key that is
+// missing or of another type; what is wrong reads as 0 so that the walk goes on.
+class MetricsReader {
+ public:
+  explicit MetricsReader(std::string file) : file_(std::move(file)) {}
+
+  const std::vector<Error>& errors() const { return errors_; }
+
+  // The member `key` of `object` at `path`, or nullptr (after an error) when it is missing.
+  const nlohmann::json* Member(const nlohmann::json& object, const std::string& path,
+                               const char* key) {
+    if (object.is_object()) {
+      const auto it = object.find(key);
+      if (it != object.end()) return &*it;
+    }
+    Fail(path + "/" + key, "expected a key \"" + std::string(key) + "\"");
+    return nullptr;
+  }
+
+  // A number; null (a value that was not finite) reads as NaN.
+  double Number(const nlohmann::json& object, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(object, path, key);
+    if (v == nullptr) return 0.0;
+    if (v->is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!v->is_number()) {
+      Fail(path + "/" + key, "expected a number");
+      return 0.0;
+    }
+    return v->get<double>();
+  }
+
+  // A whole number; null reads as `if_null`.
+  int Int(const nlohmann::json& object, const std::string& path, const char* key,
+          int if_null = 0) {
+    const nlohmann::json* v = Member(object, path, key);
+    if (v == nullptr) return 0;
+    if (v->is_null()) return if_null;
+    if (!v->is_number_integer()) {
+      Fail(path + "/" + key, "expected a whole number");
+      return 0;
+    }
+    return v->get<int>();
+  }
+
+  bool Bool(const nlohmann::json& object, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(object, path, key);
+    if (v == nullptr) return false;
+    if (!v->is_boolean()) {
+      Fail(path + "/" + key, "expected true or false");
+      return false;
+    }
+    return v->get<bool>();
+  }
+
+  std::string String(const nlohmann::json& object, const std::string& path, const char* key) {
+    const nlohmann::json* v = Member(object, path, key);
+    if (v == nullptr) return {};
+    if (!v->is_string()) {
+      Fail(path + "/" + key, "expected a string");
+      return {};
+    }
+    return v->get<std::string>();
+  }
+
+  // An object member; an empty object (after an error) when it is missing or not an object.
+  const nlohmann::json& Object(const nlohmann::json& object, const std::string& path,
+                               const char* key) {
+    const nlohmann::json* v = Member(object, path, key);
+    if (v != nullptr && v->is_object()) return *v;
+    if (v != nullptr) Fail(path + "/" + key, "expected an object");
+    return empty_object_;
+  }
+
+  // An array member; an empty array (after an error) when it is missing or not an array.
+  const nlohmann::json& Array(const nlohmann::json& object, const std::string& path,
+                              const char* key) {
+    const nlohmann::json* v = Member(object, path, key);
+    if (v != nullptr && v->is_array()) return *v;
+    if (v != nullptr) Fail(path + "/" + key, "expected an array");
+    return empty_array_;
+  }
+
+  eval::Summary Summary(const nlohmann::json& object, const std::string& path, const char* key) {
+    const nlohmann::json& s = Object(object, path, key);
+    const std::string at = path + "/" + key;
+    return {Int(s, at, "count"), Number(s, at, "mean"), Number(s, at, "min"),
+            Number(s, at, "max")};
+  }
+
+  void Fail(std::string path, std::string message) {
+    errors_.push_back({ErrorCode::kSchema, file_, std::move(path), std::move(message)});
+  }
+
+ private:
+  std::string file_;
+  std::vector<Error> errors_;
+  const nlohmann::json empty_object_ = nlohmann::json::object();
+  const nlohmann::json empty_array_ = nlohmann::json::array();
+};
+
+eval::GaitFigures ReadGait(MetricsReader& r, const nlohmann::json& j, const std::string& at) {
+  eval::GaitFigures g;
+  g.steps = r.Int(j, at, "steps");
+  g.distance_m = r.Number(j, at, "distance_m");
+  g.walking_time_s = r.Number(j, at, "walking_time_s");
+  g.speed_mps = r.Number(j, at, "speed_mps");
+  g.cadence_steps_per_min = r.Number(j, at, "cadence_steps_per_min");
+  g.step_length_median_m = r.Number(j, at, "step_length_median_m");
+  g.step_length_min_m = r.Number(j, at, "step_length_min_m");
+  g.step_length_max_m = r.Number(j, at, "step_length_max_m");
+  g.step_width_median_m = r.Number(j, at, "step_width_median_m");
+  g.stance_fraction = r.Number(j, at, "stance_fraction");
+  g.double_support_fraction = r.Number(j, at, "double_support_fraction");
+  return g;
+}
+
+eval::CrossingFigures ReadCrossing(MetricsReader& r, const nlohmann::json& j,
+                                   const std::string& at) {
+  eval::CrossingFigures c;
+  c.obstacle_name = r.String(j, at, "obstacle");
+  c.obstacle_height_m = r.Number(j, at, "obstacle_height_m");
+  c.lead_step = r.Int(j, at, "lead_step", -1);
+  c.trail_step = r.Int(j, at, "trail_step", -1);
+  const bool has_trail = c.trail_step >= 0;
+  c.lead_fraction = r.Number(j, at, "lead_fraction");
+  c.lead_clearance_m = r.Number(j, at, "lead_clearance_m");
+  // Null trail fields (no trail swing) are 0, as in eval::CrossingFigures.
+  const double trail_fraction = r.Number(j, at, "trail_fraction");
+  const double trail_clearance = r.Number(j, at, "trail_clearance_m");
+  c.trail_fraction = has_trail ? trail_fraction : 0.0;
+  c.trail_clearance_m = has_trail ? trail_clearance : 0.0;
+  const nlohmann::json& adjusted = r.Array(j, at, "adjusted_steps_before");
+  for (std::size_t i = 0; i < adjusted.size(); ++i) {
+    if (adjusted[i].is_number_integer()) {
+      c.adjusted_steps_before.push_back(adjusted[i].get<int>());
+    } else {
+      r.Fail(at + "/adjusted_steps_before/" + std::to_string(i), "expected a whole number");
+    }
+  }
+  return c;
+}
+
+eval::Contact ReadContact(MetricsReader& r, const nlohmann::json& j, const std::string& at) {
+  eval::Contact c;
+  c.obstacle_name = r.String(j, at, "obstacle");
+  const std::string kind = r.String(j, at, "kind");
+  bool known = false;
+  for (const eval::ContactKind k : {eval::ContactKind::kFootOnObstacle,
+                                    eval::ContactKind::kSwingThrough, eval::ContactKind::kBody}) {
+    if (kind == eval::ContactKindName(k)) {
+      c.kind = k;
+      known = true;
+    }
+  }
+  if (!known) r.Fail(at + "/kind", "expected \"foot_on_obstacle\", \"swing_through\" or \"body\"");
+  c.t_s = r.Number(j, at, "t_s");
+  c.depth_m = r.Number(j, at, "depth_m");
+  return c;
+}
+
+std::optional<double> OptionalNumber(MetricsReader& r, const nlohmann::json& j,
+                                     const std::string& at, const char* key) {
+  const double x = r.Number(j, at, key);
+  if (std::isnan(x)) return std::nullopt;
+  return x;
+}
+
+eval::AnimationMetrics ReadAnimation(MetricsReader& r, const nlohmann::json& j,
+                                     const std::string& at) {
+  eval::AnimationMetrics a;
+  a.frames = r.Int(j, at, "frames");
+  a.fps = r.Number(j, at, "fps");
+  const nlohmann::json& contacts = r.Object(j, at, "contacts");
+  a.contacts_left = r.Int(contacts, at + "/contacts", "left");
+  a.contacts_right = r.Int(contacts, at + "/contacts", "right");
+  a.skate_mm = r.Summary(j, at, "skate_mm");
+  a.normal_steps = r.Int(j, at, "normal_steps");
+  const nlohmann::json& knee = r.Object(j, at, "knee");
+  a.knee_swing_peak_deg = r.Number(knee, at + "/knee", "swing_peak_deg");
+  a.knee_loading_peak_deg = r.Number(knee, at + "/knee", "loading_peak_deg");
+  a.knee_min_deg = r.Number(knee, at + "/knee", "min_deg");
+  a.knee_speed_max_deg_per_s = r.Number(knee, at + "/knee", "speed_max_deg_per_s");
+  const nlohmann::json& hip = r.Object(j, at, "hip");
+  a.hip_flexion_max_deg = r.Number(hip, at + "/hip", "flexion_max_deg");
+  a.hip_angle_min_deg = r.Number(hip, at + "/hip", "angle_min_deg");
+  a.ankle_toe_off_plantarflexion_deg = r.Number(j, at, "ankle_toe_off_plantarflexion_deg");
+  a.stance_fraction = r.Number(j, at, "stance_fraction");
+  a.double_support_fraction = r.Number(j, at, "double_support_fraction");
+  a.min_toe_clearance_m = r.Number(j, at, "min_toe_clearance_m");
+  const nlohmann::json& crossings = r.Array(j, at, "crossings");
+  for (std::size_t i = 0; i < crossings.size(); ++i) {
+    const std::string c_at = at + "/crossings/" + std::to_string(i);
+    eval::PosedCrossing c;
+    c.obstacle = r.String(crossings[i], c_at, "obstacle");
+    c.obstacle_height_m = r.Number(crossings[i], c_at, "obstacle_height_m");
+    c.lead_clearance_m = OptionalNumber(r, crossings[i], c_at, "lead_clearance_m");
+    c.trail_clearance_m = OptionalNumber(r, crossings[i], c_at, "trail_clearance_m");
+    a.crossings.push_back(std::move(c));
+  }
+  const nlohmann::json& clearances = r.Object(j, at, "clearances_m");
+  a.lead_clearance_m = r.Summary(clearances, at + "/clearances_m", "lead");
+  a.trail_clearance_m = r.Summary(clearances, at + "/clearances_m", "trail");
+  const nlohmann::json& inside = r.Array(j, at, "joints_inside");
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    const std::string i_at = at + "/joints_inside/" + std::to_string(i);
+    eval::JointInside e;
+    e.obstacle = r.String(inside[i], i_at, "obstacle");
+    e.joint = r.String(inside[i], i_at, "joint");
+    e.frame = r.Int(inside[i], i_at, "frame");
+    e.t_s = r.Number(inside[i], i_at, "t_s");
+    e.depth_m = r.Number(inside[i], i_at, "depth_m");
+    a.joints_inside.push_back(std::move(e));
+  }
+  return a;
+}
+
+eval::ActorMetrics ReadActor(MetricsReader& r, const nlohmann::json& j, const std::string& at) {
+  eval::ActorMetrics a;
+  a.id = r.String(j, at, "id");
+  a.reached_goal = r.Bool(j, at, "reached_goal");
+  a.time_s = r.Number(j, at, "time_s");
+  a.goal_distance_m = r.Number(j, at, "goal_distance_m");
+  a.gait = ReadGait(r, r.Object(j, at, "gait"), at + "/gait");
+  a.step_overs = r.Int(j, at, "step_overs");
+  a.walk_arounds = r.Int(j, at, "walk_arounds");
+  const nlohmann::json& crossings = r.Array(j, at, "crossings");
+  for (std::size_t i = 0; i < crossings.size(); ++i) {
+    a.crossings.push_back(ReadCrossing(r, crossings[i], at + "/crossings/" + std::to_string(i)));
+  }
+  const nlohmann::json& fractions = r.Object(j, at, "crossing_fractions");
+  a.lead_fraction = r.Summary(fractions, at + "/crossing_fractions", "lead");
+  a.trail_fraction = r.Summary(fractions, at + "/crossing_fractions", "trail");
+  const nlohmann::json& clearances = r.Object(j, at, "clearances_m");
+  a.lead_clearance_m = r.Summary(clearances, at + "/clearances_m", "lead");
+  a.trail_clearance_m = r.Summary(clearances, at + "/clearances_m", "trail");
+  a.normal_swing_min_clearance_m = r.Number(j, at, "normal_swing_min_clearance_m");
+  a.walk_around_min_side_clearance_m = r.Number(j, at, "walk_around_min_side_clearance_m");
+  const nlohmann::json& contacts = r.Array(j, at, "contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    a.contacts.push_back(ReadContact(r, contacts[i], at + "/contacts/" + std::to_string(i)));
+  }
+  return a;
+}
+
+}  // namespace
+
+Result<MetricsDocument> MetricsFromJson(std::string_view text, const std::string& file) {
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  if (json.is_discarded() || !json.is_object()) {
+    return Error{ErrorCode::kSyntax, file, "", "not valid JSON"};
+  }
+  if (json.value("format", std::string()) != kMetricsFormat || !json.contains("actors") ||
+      !json["actors"].is_array()) {
+    return Error{ErrorCode::kSchema, file, "",
+                 std::string("expected a ") + kMetricsFormat + " file with an \"actors\" list"};
+  }
+  MetricsReader r(file);
+  MetricsDocument doc;
+  const nlohmann::json& actors = json["actors"];
+  for (std::size_t i = 0; i < actors.size(); ++i) {
+    const std::string at = "/actors/" + std::to_string(i);
+    doc.metrics.actors.push_back(ReadActor(r, actors[i], at));
+    if (actors[i].is_object() && actors[i].contains("animation")) {
+      doc.animation.resize(i + 1);
+      doc.animation[i] = ReadAnimation(r, r.Object(actors[i], at, "animation"), at + "/animation");
+    }
+  }
+  doc.animation.resize(doc.metrics.actors.size());
+  doc.metrics.actors_reached_goal = r.Int(json, "", "actors_reached_goal");
+  doc.metrics.step_overs = r.Int(json, "", "step_overs");
+  doc.metrics.walk_arounds = r.Int(json, "", "walk_arounds");
+  doc.metrics.contacts = r.Int(json, "", "contacts");
+  const nlohmann::json& fractions = r.Object(json, "", "crossing_fractions");
+  doc.metrics.lead_fraction = r.Summary(fractions, "/crossing_fractions", "lead");
+  doc.metrics.trail_fraction = r.Summary(fractions, "/crossing_fractions", "trail");
+  const nlohmann::json& clearances = r.Object(json, "", "clearances_m");
+  doc.metrics.lead_clearance_m = r.Summary(clearances, "/clearances_m", "lead");
+  doc.metrics.trail_clearance_m = r.Summary(clearances, "/clearances_m", "trail");
+  if (!r.errors().empty()) return r.errors();
+  return doc;
 }
 
 }  // namespace tauwalk::io

@@ -1,5 +1,7 @@
 #include "tauwalk/io/trace_json.h"
 
+#include <cstddef>
+
 #include "io/json_format.h"
 
 namespace tauwalk::io {
@@ -125,6 +127,27 @@ std::string TraceToJson(const world::World& world, const record::RunRecord& run,
   json["dt_s"] = Number(run.dt_s);
   json["actors"] = std::move(actors);
   return internal::Dump(json);
+}
+
+std::vector<std::optional<double>> BodyHeightsFromTraceJson(
+    std::string_view trace_json, const std::vector<std::string>& actor_ids) {
+  std::vector<std::optional<double>> heights(actor_ids.size());
+  const nlohmann::json trace = nlohmann::json::parse(trace_json, nullptr, false);
+  if (trace.is_discarded() || !trace.is_object() || !trace.contains("actors") ||
+      !trace["actors"].is_array()) {
+    return heights;
+  }
+  for (std::size_t i = 0; i < actor_ids.size(); ++i) {
+    for (const nlohmann::json& actor : trace["actors"]) {
+      if (!actor.is_object() || actor.value("id", std::string()) != actor_ids[i]) continue;
+      if (actor.contains("body") && actor["body"].is_object() && actor["body"].contains("height") &&
+          actor["body"]["height"].is_number()) {
+        heights[i] = actor["body"]["height"].get<double>();
+      }
+      break;
+    }
+  }
+  return heights;
 }
 
 }  // namespace tauwalk::io

@@ -286,5 +286,40 @@ TEST_F(MetricsJsonTest, EmptyRunIsValid) {
   EXPECT_EQ(metrics["crossing_fractions"]["lead"]["count"], 0);
 }
 
+// Read back, the figures write the same bytes again: the reader takes every field the writer wrote.
+TEST_F(MetricsJsonTest, ReadBackWritesTheSameBytes) {
+  eval::AnimationMetrics posed;
+  posed.frames = 120;
+  posed.fps = 60.0;
+  posed.knee_swing_peak_deg = 63.25;
+  posed.hip_angle_min_deg = -9.5;
+  posed.skate_mm = {4, 0.2, 0.0, 0.6};
+  posed.crossings.push_back({"can", 0.12, 0.16, std::nullopt});
+  posed.joints_inside.push_back({"can", "LeftToeBase_end", 30, 0.5, 0.01});
+  const std::vector<std::optional<eval::AnimationMetrics>> animation = {std::nullopt, posed};
+  const std::string text = MetricsToJson(metrics_, animation);
+  const Result<MetricsDocument> doc = MetricsFromJson(text, "metrics.json");
+  ASSERT_TRUE(doc.ok()) << doc.errors().front().ToString();
+  EXPECT_EQ(MetricsToJson(doc->metrics, doc->animation), text);
+  EXPECT_FALSE(doc->animation[0].has_value());
+  EXPECT_TRUE(doc->animation[1].has_value());
+}
+
+TEST_F(MetricsJsonTest, ReaderNamesTheFileAndThePathOfWhatIsWrong) {
+  Json json = Parsed();
+  json["actors"][1]["gait"].erase("speed_mps");
+  json["actors"][0]["reached_goal"] = "yes";
+  const Result<MetricsDocument> doc = MetricsFromJson(json.dump(), "out/metrics.json");
+  ASSERT_FALSE(doc.ok());
+  ASSERT_EQ(doc.errors().size(), 2u);
+  EXPECT_EQ(doc.errors()[0].ToString(),
+            "out/metrics.json: /actors/0/reached_goal: expected true or false");
+  EXPECT_EQ(doc.errors()[1].ToString(),
+            "out/metrics.json: /actors/1/gait/speed_mps: expected a key \"speed_mps\"");
+  EXPECT_EQ(MetricsFromJson("{", "m.json").errors()[0].code, ErrorCode::kSyntax);
+  EXPECT_EQ(MetricsFromJson(R"({"format": "other", "actors": []})", "m.json").errors()[0].code,
+            ErrorCode::kSchema);
+}
+
 }  // namespace
 }  // namespace tauwalk::io

@@ -4,7 +4,10 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "tauwalk/core/result.h"
 
 #include "tauwalk/eval/animation_metrics.h"
 #include "tauwalk/eval/metrics.h"
@@ -27,5 +30,19 @@ namespace tauwalk::io {
 std::string MetricsToJson(const eval::RunMetrics& metrics,
                           const std::vector<std::optional<eval::AnimationMetrics>>& animation = {},
                           const eval::SteerBenchScores* steerbench = nullptr);
+
+// What MetricsFromJson reads back: the figures MetricsToJson wrote.
+struct MetricsDocument {
+  eval::RunMetrics metrics;
+  // Per actor of `metrics.actors`, its posed figures when the file holds an "animation" object.
+  std::vector<std::optional<eval::AnimationMetrics>> animation;
+};
+
+// Reads a metrics.json text back into the typed figures, as MetricsToJson wrote them (rounded to
+// 1e-6; null numbers become NaN, a null lead or trail step -1). Obstacle ids (ObstacleId) are not in
+// the file: crossings and contacts keep only the obstacle's scene id. The "steerbench" object is
+// not read. Errors name `file` and the JSON path: kSyntax when the text is not JSON, kSchema when it
+// is not a tauwalk.metrics/1 document with an "actors" list or a key is missing or of another type.
+Result<MetricsDocument> MetricsFromJson(std::string_view text, const std::string& file);
 
 }  // namespace tauwalk::io

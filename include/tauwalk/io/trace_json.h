@@ -2,7 +2,10 @@
 // and goal status.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/record/locomotion_record.h"
@@ -17,5 +20,11 @@ namespace tauwalk::io {
 // Obstacles are named by their scene id. Never throws.
 std::string TraceToJson(const world::World& world, const record::RunRecord& run,
                         const eval::RunMetrics& metrics);
+
+// The body height of each actor named in `actor_ids`, read from a trace.json text: the first actor
+// of the trace with that id, its "body" "height". [m] Nothing for an id the trace does not hold (or
+// whose height is not a number); all nothing when the text is not a JSON object with "actors".
+std::vector<std::optional<double>> BodyHeightsFromTraceJson(
+    std::string_view trace_json, const std::vector<std::string>& actor_ids);
 
 }  // namespace tauwalk::io
