@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "tauwalk/animation/pose_synthesis.h"
-#include "tauwalk/io/report_html.h"
+#include "tauwalk/eval/realism.h"
 #include "tauwalk/sim/sim_config.h"
 
 namespace tauwalk::cli {
@@ -45,20 +45,12 @@ struct RealismOptions {
 // A missing or unreadable DIR or metrics.json is bad input (exit 2).
 int RealismCommand(const RealismOptions& options);
 
-// The realism tables of a metrics.json text (trace.json text for the body heights; may be empty),
-// as RealismCommand prints them. Empty when the metrics are not a tauwalk.metrics/1 document.
-std::string FormatRealismTable(const std::string& metrics_json, const std::string& trace_json,
-                               bool markdown);
+// The realism tables (eval::JudgeRealism) as RealismCommand prints them, one actor after the other.
+std::string FormatRealismTable(const std::vector<eval::RealismTable>& tables, bool markdown);
 
 // For `tauwalk run`'s summary: a heading line, then per actor how many figures are within the
-// human ranges and which are not. Each line ends in a newline; empty for unreadable metrics.
-std::string FormatRealismSummary(const std::string& metrics_json, const std::string& trace_json);
-
-// The same figures and judgements as FormatRealismTable, as rows for report.html (one table per
-// actor of the metrics, in their order). Empty when the metrics are not a tauwalk.metrics/1
-// document.
-std::vector<io::ReportRealismTable> RealismTables(const std::string& metrics_json,
-                                                  const std::string& trace_json);
+// human ranges and which are not. Each line ends in a newline.
+std::string FormatRealismSummary(const std::vector<eval::RealismTable>& tables);
 
 struct ViewOptions {
   std::string dir;                 // The output folder of `tauwalk run`.

@@ -593,19 +593,25 @@ void AppendSteerBench(std::string& out, const eval::SteerBenchScores& scores) {
   out += "<p>Obstacles low enough to step over are not counted as collisions.</p>\n";
 }
 
-const char* StatusClass(const std::string& status) {
-  if (status == "within") return "within";
-  if (status == "outside") return "outside";
+const char* StatusClass(eval::RealismStatus status) {
+  switch (status) {
+    case eval::RealismStatus::kWithin:
+      return "within";
+    case eval::RealismStatus::kOutside:
+      return "outside";
+    case eval::RealismStatus::kNotApplicable:
+      return "na";
+  }
   return "na";
 }
 
-void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tables,
+void AppendRealism(std::string& out, const std::vector<eval::RealismTable>& tables,
                    const ReportOptions& options) {
   out += "<h2>Realism: measured figures against human reference ranges</h2>\n";
   const std::size_t detailed = std::min(
       tables.size(), static_cast<std::size_t>(std::max(0, options.detailed_realism_actors)));
   for (std::size_t i = 0; i < detailed; ++i) {
-    const ReportRealismTable& t = tables[i];
+    const eval::RealismTable& t = tables[i];
     out += fmt::format(
         "<details{}><summary>{}: {} of {} figures within the human reference "
         "range</summary>\n",
@@ -613,12 +619,12 @@ void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tabl
     out +=
         "<table><tr><th>figure</th><th>measured</th><th>human reference</th><th>status</th>"
         "<th>source</th></tr>\n";
-    for (const ReportRealismRow& r : t.rows) {
+    for (const eval::RealismRow& r : t.rows) {
       out += fmt::format(
           "<tr><td>{}</td><td class=\"n\">{}</td><td>{}</td><td class=\"{}\">{}</td><td>{}</td>"
           "</tr>\n",
-          Escape(r.figure), Escape(r.measured), Escape(r.reference), StatusClass(r.status),
-          Escape(r.status), Escape(r.source));
+          Escape(r.figure), Escape(r.measured), Escape(r.range.reference), StatusClass(r.status),
+          eval::RealismStatusName(r.status), Escape(r.range.source));
     }
     out += "</table></details>\n";
   }
@@ -639,7 +645,7 @@ void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tabl
 
 std::string ReportToHtml(const world::World& world, const record::RunRecord& run,
                          const eval::RunMetrics& metrics, const eval::SteerBenchScores* steerbench,
-                         const std::vector<ReportRealismTable>& realism,
+                         const std::vector<eval::RealismTable>& realism,
                          const ReportOptions& options) {
   int reached = 0;
   double duration = 0.0;

@@ -19,6 +19,18 @@
 namespace tauwalk::io {
 namespace {
 
+// A realism row as the report shows it: only the texts and the status matter to it.
+eval::RealismRow RealismRow(std::string figure, std::string measured, std::string reference,
+                            eval::RealismStatus status, std::string source) {
+  eval::RealismRow row;
+  row.figure = std::move(figure);
+  row.measured = std::move(measured);
+  row.range.reference = std::move(reference);
+  row.range.source = std::move(source);
+  row.status = status;
+  return row;
+}
+
 // How often `needle` occurs in `text`.
 std::size_t Count(std::string_view text, std::string_view needle) {
   std::size_t n = 0;
@@ -191,7 +203,8 @@ TEST_F(ReportHtmlTest, EscapesNamesFromTheScene) {
   run.scene_name = nasty;
   run.actors[0].name = nasty;
   eval::RunMetrics metrics = testing::MakeTestMetrics(world);
-  std::vector<ReportRealismTable> realism = {{nasty, 1, 2, {{nasty, "1 m", "<2", "within", "&"}}}};
+  std::vector<eval::RealismTable> realism = {
+      {nasty, 1, 2, {RealismRow(nasty, "1 m", "<2", eval::RealismStatus::kWithin, "&")}}};
   const std::string html = ReportToHtml(world, run, metrics, nullptr, realism);
   EXPECT_EQ(html.find(nasty), std::string::npos);
   EXPECT_EQ(html.find("<2"), std::string::npos);
@@ -203,8 +216,12 @@ TEST_F(ReportHtmlTest, EscapesNamesFromTheScene) {
 TEST_F(ReportHtmlTest, SameInputSameBytes) {
   eval::SteerBenchScores scores;
   scores.mean.actors = 2;
-  std::vector<ReportRealismTable> realism = {
-      {"walker", 1, 1, {{"Walking speed", "1.33 m/s", "1.27–1.46 m/s", "within", "§3"}}}};
+  std::vector<eval::RealismTable> realism = {
+      {"walker",
+       1,
+       1,
+       {RealismRow("Walking speed", "1.33 m/s", "1.27–1.46 m/s", eval::RealismStatus::kWithin,
+                   "§3")}}};
   const std::string a = ReportToHtml(world_, run_, metrics_, &scores, realism);
   const std::string b = ReportToHtml(world_, run_, metrics_, &scores, realism);
   EXPECT_EQ(a, b);
@@ -219,12 +236,14 @@ TEST_F(ReportHtmlTest, RealismTablesAndSteerBenchScores) {
   scores.mean.time_s = 19.4;
   scores.mean.effort_j_per_kg = 61.23;
   scores.mean.length_ratio = 1.0234;
-  std::vector<ReportRealismTable> realism = {
+  std::vector<eval::RealismTable> realism = {
       {"walker",
        1,
        2,
-       {{"Walking speed", "1.33 m/s", "1.27–1.46 m/s", "within", "§3 Comfortable gait speed"},
-        {"Cadence", "130.0 steps/min", "117 ± 9 steps/min", "outside", "§3 Self-selected"}}},
+       {RealismRow("Walking speed", "1.33 m/s", "1.27–1.46 m/s", eval::RealismStatus::kWithin,
+                   "§3 Comfortable gait speed"),
+        RealismRow("Cadence", "130.0 steps/min", "117 ± 9 steps/min",
+                   eval::RealismStatus::kOutside, "§3 Self-selected")}},
       {"stander", 0, 0, {}}};
   ReportOptions options;
   options.detailed_realism_actors = 1;

@@ -9,30 +9,13 @@
 #include <vector>
 
 #include "tauwalk/eval/metrics.h"
+#include "tauwalk/eval/realism.h"
 #include "tauwalk/eval/steerbench.h"
 #include "tauwalk/perception/perception.h"
 #include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
 namespace tauwalk::io {
-
-// One figure of an actor's realism table, as `tauwalk realism DIR` prints it (already formatted).
-struct ReportRealismRow {
-  std::string figure;     // "Walking speed"
-  std::string measured;   // "1.33 m/s"; "-" when the run has nothing to measure
-  std::string reference;  // "1.27–1.46 m/s"
-  std::string status;     // "within", "outside" or "n/a"
-  std::string source;     // The row of human-locomotion-data.md it comes from.
-};
-
-// One actor's realism table. The report only lays it out; the figures and their judgement come
-// from whoever judges them (the CLI reads them back from metrics.json, as `tauwalk realism` does).
-struct ReportRealismTable {
-  std::string actor;  // The actor's scene id.
-  int within = 0;     // Figures within the human range.
-  int judged = 0;     // Figures that had something to measure.
-  std::vector<ReportRealismRow> rows;
-};
 
 struct ReportOptions {
   // Decision labels are drawn on the map for the first this many actors only (a crowd's labels
@@ -86,7 +69,7 @@ struct ReportOptions {
 std::string ReportToHtml(const world::World& world, const record::RunRecord& run,
                          const eval::RunMetrics& metrics,
                          const eval::SteerBenchScores* steerbench = nullptr,
-                         const std::vector<ReportRealismTable>& realism = {},
+                         const std::vector<eval::RealismTable>& realism = {},
                          const ReportOptions& options = {});
 
 }  // namespace tauwalk::io
