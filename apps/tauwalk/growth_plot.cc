@@ -9,17 +9,17 @@
 #include <tuple>
 #include <utility>
 
-#include "tauwalk/io/chart.h"
+#include "tauwalk/report/chart.h"
 
 namespace tauwalk::cli {
 namespace {
 
-using io::chart::Chart;
-using io::chart::Escape;
-using io::chart::Fixed;
-using io::chart::kLinePx;
-using io::chart::Legend;
-using io::chart::Px;
+using report::chart::Chart;
+using report::chart::Escape;
+using report::chart::Fixed;
+using report::chart::kLinePx;
+using report::chart::Legend;
+using report::chart::Px;
 
 // One panel: the plot, and its margins for the time axis (left) and the next panel (right). [px]
 constexpr double kPlotWidthPx = 300.0, kPlotHeightPx = 220.0;
@@ -82,7 +82,7 @@ void AppendPanel(std::string& out, const GrowthPanel& panel, const Chart& c, dou
         "<path class=\"{}\" d=\"M{} {}h{}\" style=\"stroke:{}\"/><text x=\"{}\" y=\"{}\">{}"
         "</text>\n",
         SeriesClass(s), Px(x), Px(y - 4.0), Fixed(Legend::kSwatchPx, 0),
-        io::chart::LineColour(static_cast<std::size_t>(s.colour)), Px(x + Legend::kSwatchPx + 6.0),
+        report::chart::LineColour(static_cast<std::size_t>(s.colour)), Px(x + Legend::kSwatchPx + 6.0),
         Px(y), Escape(s.name));
   }
   // Grid lines at the time ticks, under everything else.
@@ -93,14 +93,14 @@ void AppendPanel(std::string& out, const GrowthPanel& panel, const Chart& c, dou
   }
   if (!grid.empty()) out += fmt::format("<path class=\"grid\" d=\"{}\"/>\n", grid);
   if (log_x) {
-    io::chart::AppendLogXAxis(out, c, panel.x_title);
+    report::chart::AppendLogXAxis(out, c, panel.x_title);
   } else {
-    const double step = io::chart::NiceStep(c.x1 - c.x0, static_cast<int>(c.width / kPxPerXTick));
-    io::chart::AppendXAxis(out, c, step, io::chart::TickDecimals(step), panel.x_title);
+    const double step = report::chart::NiceStep(c.x1 - c.x0, static_cast<int>(c.width / kPxPerXTick));
+    report::chart::AppendXAxis(out, c, step, report::chart::TickDecimals(step), panel.x_title);
   }
-  io::chart::AppendYAxis(out, c, y_step, io::chart::TickDecimals(y_step), "µs per actor-step");
+  report::chart::AppendYAxis(out, c, y_step, report::chart::TickDecimals(y_step), "µs per actor-step");
   for (const GrowthSeries& s : panel.series) {
-    const char* colour = io::chart::LineColour(static_cast<std::size_t>(s.colour));
+    const char* colour = report::chart::LineColour(static_cast<std::size_t>(s.colour));
     std::string d, points;
     for (const GrowthPoint& p : s.points) {
       const double x = c.X(log_x ? std::log10(p.x) : p.x), y = c.Y(p.ns / 1000.0);
@@ -133,7 +133,7 @@ std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::str
     }
   }
   const double y_top = slowest_us > 0.0 ? kTopShare * slowest_us : 1.0;
-  const double y_step = io::chart::NiceStep(y_top, 5);
+  const double y_step = report::chart::NiceStep(y_top, 5);
   const double y1 = std::ceil(y_top / y_step - 1e-9) * y_step;
 
   std::vector<Legend> legends;
@@ -141,7 +141,7 @@ std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::str
   for (const GrowthPanel& panel : panels) {
     std::vector<std::string> names;
     for (const GrowthSeries& s : panel.series) names.push_back(s.name);
-    legends.push_back(io::chart::LayOutLegend(names, 0.0, kPlotWidthPx));
+    legends.push_back(report::chart::LayOutLegend(names, 0.0, kPlotWidthPx));
     legend_rows = std::max(legend_rows, legends.back().rows);
   }
   const double title_y = kMarginPx + kLinePx * (2.0 + static_cast<double>(caption.size()));
@@ -158,7 +158,7 @@ std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::str
       kStyleClass, Fixed(width, 0), Fixed(height, 0), Fixed(width, 0), Fixed(height, 0),
       Escape(heading));
   const std::string_view classes[] = {kStyleClass};
-  out += fmt::format("<style>\n{}{}</style>\n", io::chart::ChartStyle(classes), kStyle);
+  out += fmt::format("<style>\n{}{}</style>\n", report::chart::ChartStyle(classes), kStyle);
   out += fmt::format("<rect width=\"{}\" height=\"{}\" fill=\"#fff\"/>\n", Fixed(width, 0),
                      Fixed(height, 0));
   out += fmt::format("<text class=\"heading\" x=\"{}\" y=\"{}\">{}</text>\n", Px(kMarginPx),

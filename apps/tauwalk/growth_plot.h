@@ -1,6 +1,6 @@
 // `tauwalk bench --growth`'s plot: panels of time per actor-step against one quantity of the scene
 // (actors, boxes, density), a line per system and scene family, drawn as one standalone SVG in
-// report.html's chart style (tauwalk/io/chart.h).
+// report.html's chart style (tauwalk/report/chart.h).
 #pragma once
 
 #include <string>

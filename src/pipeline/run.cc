@@ -12,7 +12,7 @@
 #include "tauwalk/io/gltf.h"
 #include "tauwalk/io/metrics_json.h"
 #include "tauwalk/io/output_dir.h"
-#include "tauwalk/io/report_html.h"
+#include "tauwalk/report/report_html.h"
 #include "tauwalk/io/trace_json.h"
 #include "tauwalk/scene/scene_loader.h"
 #include "tauwalk/sim/simulation.h"
@@ -140,8 +140,8 @@ Result<RunResult> Run(const scene::SceneDesc& scene, const world::World& world,
       {"scene.json", WithNewline(scene::SceneToJson(scene))},
       // The time lines start where the actors saw from (--view-range).
       {"report.html",
-       io::ReportToHtml(world, run, result.metrics, &result.steerbench, result.realism,
-                        io::ReportOptions{.view_range_m = options.config.perception.range_m})},
+       report::ReportToHtml(world, run, result.metrics, &result.steerbench, result.realism,
+                        report::ReportOptions{.view_range_m = options.config.perception.range_m})},
   };
   for (io::OutputFile& file : bvh_files) files.push_back(std::move(file));
   if (posed_count > 0) {

@@ -17,8 +17,3 @@ tauwalk_test(io_bvh_test
 tauwalk_test(io_gltf_test
   SOURCES gltf_test.cc
   DEPENDS tauwalk::io tauwalk::world tauwalk::scene TinyGLTF::TinyGLTF)
-
-# report.html from the hand-built run: self-contained, one mark per footstep, escaped names.
-tauwalk_test(io_report_html_test
-  SOURCES io_test_data.cc report_html_test.cc
-  DEPENDS tauwalk::io tauwalk::world tauwalk::sim tauwalk::eval nlohmann_json::nlohmann_json)

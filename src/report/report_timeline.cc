@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "io/report_parts.h"
+#include "report/report_parts.h"
 
-namespace tauwalk::io::report {
+namespace tauwalk::report::parts {
 namespace {
 
 // τ is sampled this often: a walk's τ changes slope only at the root keys (one per step, 0.5 s
@@ -398,4 +398,4 @@ void AppendTimelines(std::string& out, const world::World& world, const record::
   }
 }
 
-}  // namespace tauwalk::io::report
+}  // namespace tauwalk::report::parts

@@ -15,7 +15,7 @@
 #include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::io {
+namespace tauwalk::report {
 
 struct ReportOptions {
   // Decision labels are drawn on the map for the first this many actors only (a crowd's labels
@@ -72,4 +72,4 @@ std::string ReportToHtml(const world::World& world, const record::RunRecord& run
                          const std::vector<eval::RealismTable>& realism = {},
                          const ReportOptions& options = {});
 
-}  // namespace tauwalk::io
+}  // namespace tauwalk::report

@@ -1,4 +1,4 @@
-#include "tauwalk/io/report_html.h"
+#include "tauwalk/report/report_html.h"
 
 #include <fmt/format.h>
 
@@ -12,15 +12,15 @@
 #include <string_view>
 #include <vector>
 
-#include "io/report_parts.h"
+#include "report/report_parts.h"
 
-namespace tauwalk::io {
+namespace tauwalk::report {
 namespace {
 
-using report::CodePoints;
-using report::Escape;
-using report::Fixed;
-using report::ObstacleName;
+using parts::CodePoints;
+using parts::Escape;
+using parts::Fixed;
+using parts::ObstacleName;
 
 // The map's user unit is the centimetre: every coordinate is an integer, which keeps a crowd's
 // thousands of footprints small and the bytes independent of floating-point printing.
@@ -324,7 +324,7 @@ void AppendFoot(std::string& out, const record::Footstep& step, double foot_leng
 void AppendActor(std::string& out, const record::ActorRecord& actor, std::size_t index, const Frame& f,
                  bool footprints) {
   out += fmt::format("<g class=\"actor\" style=\"color:{}\"><title>{}</title>\n",
-                     report::ActorColour(index), Escape(actor.name));
+                     parts::ActorColour(index), Escape(actor.name));
   std::string points;
   for (const Vec2& corner : actor.route) {
     if (!IsFinite(corner)) continue;
@@ -658,7 +658,7 @@ std::string ReportToHtml(const world::World& world, const record::RunRecord& run
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += fmt::format("<title>tauwalk run: {}</title>\n", scene);
-  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, report::DetailStyle());
+  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, parts::DetailStyle());
   out += fmt::format("<h1>tauwalk run: {}</h1>\n", scene);
   out += fmt::format(
       "<p class=\"facts\"><span>{} {}</span><span>{} of {} reached the goal</span><span>run {} s "
@@ -688,12 +688,12 @@ std::string ReportToHtml(const world::World& world, const record::RunRecord& run
   out += "</div>\n";
 
   AppendActorTable(out, run, metrics);
-  report::AppendSideViews(out, world, run, metrics, options);
-  report::AppendTimelines(out, world, run, metrics, options);
+  parts::AppendSideViews(out, world, run, metrics, options);
+  parts::AppendTimelines(out, world, run, metrics, options);
   if (steerbench != nullptr) AppendSteerBench(out, *steerbench);
   if (!realism.empty()) AppendRealism(out, realism, options);
   out += "</body>\n</html>\n";
   return out;
 }
 
-}  // namespace tauwalk::io
+}  // namespace tauwalk::report

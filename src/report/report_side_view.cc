@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "io/report_parts.h"
+#include "report/report_parts.h"
 #include "tauwalk/gait/gait_config.h"
 #include "tauwalk/gait/swing.h"
 
-namespace tauwalk::io::report {
+namespace tauwalk::report::parts {
 namespace {
 
 // The view is to scale, as many pixels per metre across as up, so that a foot path's steepness and
@@ -462,4 +462,4 @@ void AppendSideViews(std::string& out, const world::World& world, const record::
   if (!without.empty()) out += fmt::format("<p>No crossings: {}.</p>\n", without);
 }
 
-}  // namespace tauwalk::io::report
+}  // namespace tauwalk::report::parts

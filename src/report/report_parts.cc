@@ -1,10 +1,10 @@
-#include "io/report_parts.h"
+#include "report/report_parts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string_view>
 
-namespace tauwalk::io::report {
+namespace tauwalk::report::parts {
 
 std::string ObstacleName(const world::World& world, ObstacleId id) {
   if (!id.valid() || id.index() >= world.obstacles().size()) return "?";
@@ -45,4 +45,4 @@ std::string DetailStyle() {
          "stroke-linejoin:round}\n";
 }
 
-}  // namespace tauwalk::io::report
+}  // namespace tauwalk::report::parts

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace tauwalk::io::chart {
+namespace tauwalk::report::chart {
 
 // Text metrics of the charts' 11 px sans-serif font, for laying out labels. [px]
 inline constexpr double kLinePx = 15.0;  // A line of text.
@@ -77,4 +77,4 @@ Legend LayOutLegend(const std::vector<std::string>& names, double left, double w
 // the svg's class, so that a page's other rules do not reach them.
 std::string ChartStyle(std::span<const std::string_view> svg_classes);
 
-}  // namespace tauwalk::io::chart
+}  // namespace tauwalk::report::chart

@@ -1,4 +1,4 @@
-#include "tauwalk/io/chart.h"
+#include "tauwalk/report/chart.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <iterator>
 #include <utility>
 
-namespace tauwalk::io::chart {
+namespace tauwalk::report::chart {
 namespace {
 
 // Line colours, cycled by index: distinct hues that read on white and on report.html's obstacle
@@ -238,4 +238,4 @@ std::string ChartStyle(std::span<const std::string_view> svg_classes) {
          rule(" .heading", "font-weight:bold");
 }
 
-}  // namespace tauwalk::io::chart
+}  // namespace tauwalk::report::chart

@@ -9,14 +9,14 @@
 #include "tauwalk/core/id.h"
 #include "tauwalk/core/vec.h"
 #include "tauwalk/eval/metrics.h"
-#include "tauwalk/io/chart.h"
-#include "tauwalk/io/report_html.h"
+#include "tauwalk/report/chart.h"
+#include "tauwalk/report/report_html.h"
 #include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::io::report {
+namespace tauwalk::report::parts {
 
-// The chart helpers report.html shares with other SVG in its style (tauwalk/io/chart.h).
+// The chart helpers report.html shares with other SVG in its style (tauwalk/report/chart.h).
 using chart::AppendXAxis;
 using chart::AppendYAxis;
 using chart::Chart;
@@ -52,4 +52,4 @@ void AppendTimelines(std::string& out, const world::World& world, const record::
 // svg class, so that the map's rules, which apply page-wide, do not reach them).
 std::string DetailStyle();
 
-}  // namespace tauwalk::io::report
+}  // namespace tauwalk::report::parts
