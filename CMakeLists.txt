@@ -31,6 +31,7 @@ if(TAUWALK_BUILD_APPS)
   # `tauwalk view`'s web server: Debian's cpp-httplib, a compiled library found by pkg-config.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_subdirectory(bench/support)
   add_subdirectory(apps)
 endif()
 if(TAUWALK_BUILD_TESTS)

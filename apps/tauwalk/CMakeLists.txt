@@ -9,8 +9,6 @@ add_executable(tauwalk_cli
   served_files.cc
   progress_bar.cc
   bench_command.cc
-  crowd_compare.cc
-  growth_plot.cc
   scene_input.cc
   summary.cc
   diagnostics.cc
@@ -24,5 +22,5 @@ target_compile_definitions(tauwalk_cli PRIVATE TAUWALK_VERSION="${PROJECT_VERSIO
 target_link_libraries(tauwalk_cli PRIVATE tauwalk::tauwalk CLI11::CLI11 fmt::fmt
                                           nlohmann_json::nlohmann_json
                                           PkgConfig::HTTPLIB Threads::Threads
-                                          RecastNavigation::DetourCrowd)
+                                          tauwalk::bench_support)
 tauwalk_warnings(tauwalk_cli)

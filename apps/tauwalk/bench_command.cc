@@ -15,11 +15,12 @@
 #include <utility>
 #include <vector>
 
+#include "bench/support/crowd_compare.h"
+#include "bench/support/growth_plot.h"
+#include "bench/support/growth_sweep.h"
 #include "commands.h"
-#include "crowd_compare.h"
 #include "diagnostics.h"
 #include "exit_codes.h"
-#include "growth_plot.h"
 #include "scene_input.h"
 #include "tauwalk/scene/builtin_scenes.h"
 
@@ -28,20 +29,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using bench::CrowdMeasure;
+using bench::CrowdQuality;
+
 constexpr double kFrameNs = 1e9 / 60.0;
-// The default crowd grid's square, which the growth sweep's reference crowd stands on. [m]
-constexpr double kDefaultSideM = scene::CrowdGridSpec{}.size_m;
-// The growth plot's line colours (chart::LineColour), one per system.
-constexpr int kTauwalkColour = 0;
-constexpr int kDetourColour = 1;
 
 std::string Ns(double ns) { return fmt::format("{:.0f}", ns); }
-
-// The grids of docs/benchmarks.md.
-std::vector<std::string> DefaultBenchScenes() {
-  return {"grid-1000-0",    "grid-1000-100",   "grid-10000-0",
-          "grid-10000-100", "grid-10000-1000", "grid-10000-1000-500"};
-}
 
 // A scene to bench and the name of its rows.
 struct NamedScene {
@@ -65,89 +58,6 @@ std::optional<scene::SceneDesc> ReadScene(const std::string& name, const std::st
     return std::nullopt;
   }
   return std::move(loaded).value();
-}
-
-// The growth sweep's three panels and the scene names of each of their points, in the order
-// they are run.
-struct SweepPoint {
-  std::size_t panel = 0;
-  std::size_t line = 0;  // Of the panel's scene families (before the systems are crossed in).
-  std::string name;
-};
-
-struct Sweep {
-  std::vector<GrowthPanel> panels;    // One series per family and system, points still empty.
-  std::vector<std::size_t> families;  // Per panel.
-  std::vector<SweepPoint> points;
-};
-
-std::string GridName(int actors, int boxes, double side_m) {
-  return fmt::format("grid-{}-{}{}", actors, boxes,
-                     side_m == kDefaultSideM ? "" : fmt::format("-w{}", side_m));
-}
-
-// "1 box per 40 m²" for boxes per default square.
-std::string BoxShare(int boxes) {
-  if (boxes <= 0) return "no boxes";
-  const double area = kDefaultSideM * kDefaultSideM / boxes;
-  return fmt::format("1 box per {:.{}f} m²", area, area >= 10.0 ? 0 : 2);
-}
-
-Sweep MakeSweep(const GrowthOptions& g, bool detour) {
-  Sweep sweep;
-  const double crowd_density = g.crowd / (kDefaultSideM * kDefaultSideM);
-  const auto add_panel = [&](std::string title, std::string x_title, bool log_x,
-                             const std::vector<std::string>& families) {
-    GrowthPanel panel{std::move(title), std::move(x_title), log_x, {}};
-    // Per system, a line per family: the first solid, the others dashed.
-    for (const auto& [system, colour] :
-         {std::pair{"tauwalk", kTauwalkColour}, std::pair{"DetourCrowd", kDetourColour}}) {
-      if (colour == kDetourColour && !detour) continue;
-      for (std::size_t f = 0; f < families.size(); ++f) {
-        panel.series.push_back({system + families[f], colour, f > 0, {}});
-      }
-    }
-    sweep.panels.push_back(std::move(panel));
-    sweep.families.push_back(families.size());
-  };
-
-  // Actors at the reference crowd's density: the square grows with them (to whole metres).
-  std::vector<std::string> families;
-  for (const int boxes : g.actor_boxes) families.push_back(", " + BoxShare(boxes));
-  add_panel(fmt::format("Actors, {:.3g} per m²", crowd_density), "actors (log)", true, families);
-  for (std::size_t f = 0; f < g.actor_boxes.size(); ++f) {
-    for (const int actors : g.actors) {
-      const double side =
-          std::clamp(std::round(kDefaultSideM * std::sqrt(actors / (1.0 * g.crowd))),
-                     scene::kCrowdGridMinSide, scene::kCrowdGridMaxSide);
-      const int boxes = static_cast<int>(
-          std::lround(g.actor_boxes[f] * side * side / (kDefaultSideM * kDefaultSideM)));
-      sweep.points.push_back({0, f, GridName(actors, boxes, side)});
-    }
-  }
-  add_panel(
-      fmt::format("Boxes, {} actors on {:g} m × {:g} m", g.crowd, kDefaultSideM, kDefaultSideM),
-      "boxes (1 m × 1 m × 2 m)", false, {""});
-  for (const int boxes : g.boxes)
-    sweep.points.push_back({1, 0, GridName(g.crowd, boxes, kDefaultSideM)});
-  add_panel(fmt::format("Density, {} actors, no boxes", g.crowd), "actors per m² (log)", true,
-            {""});
-  for (const double side : g.sides) sweep.points.push_back({2, 0, GridName(g.crowd, 0, side)});
-  return sweep;
-}
-
-// The panel's quantity of a scene, as it was made (a crowded square holds fewer than asked for).
-double PanelX(std::size_t panel, const scene::SceneDesc& s) {
-  const double actors = static_cast<double>(s.actors.size());
-  if (panel == 0) return actors;
-  if (panel == 1) {
-    return static_cast<double>(
-        std::count_if(s.obstacles.begin(), s.obstacles.end(),
-                      [](const auto& o) { return o.id.starts_with("box_"); }));
-  }
-  const std::optional<scene::CrowdGridSpec> spec = scene::ParseCrowdGridName(s.name);
-  const double side = spec ? spec->size_m : kDefaultSideM;
-  return actors / (side * side);
 }
 
 // The plot's file while it is made: ".<name>.tmp-<pid>" beside it, opened before the sweep runs
@@ -211,7 +121,7 @@ class PendingFile {
 int BenchCommand(const BenchOptions& options) {
   const bool growth = !options.growth.output.empty();
   std::optional<PendingFile> plot;
-  std::optional<Sweep> sweep;
+  std::optional<bench::Sweep> sweep;
   std::vector<std::pair<std::string, std::string>> names;  // Row name, path.
   if (growth) {
     plot.emplace(options.growth.output);
@@ -219,8 +129,8 @@ int BenchCommand(const BenchOptions& options) {
       PrintError(fmt::format("{}: {}", options.growth.output, plot->error()));
       return kExitBadInput;
     }
-    sweep = MakeSweep(options.growth, !options.no_detour);
-    for (const SweepPoint& p : sweep->points) names.emplace_back(p.name, p.name);
+    sweep = bench::MakeSweep(options.growth, !options.no_detour);
+    for (const bench::SweepPoint& p : sweep->points) names.emplace_back(p.name, p.name);
   } else {
     for (const std::string& name : options.scenes) names.emplace_back(name, name);
     if (!options.steersuite_dir.empty()) {
@@ -230,7 +140,7 @@ int BenchCommand(const BenchOptions& options) {
       }
     }
     if (names.empty()) {
-      for (const std::string& name : DefaultBenchScenes()) names.emplace_back(name, name);
+      for (const std::string& name : bench::DefaultBenchScenes()) names.emplace_back(name, name);
     }
   }
   // Every scene is read (and checked) before anything is run.
@@ -241,7 +151,7 @@ int BenchCommand(const BenchOptions& options) {
     scenes.push_back({name, std::move(*read)});
   }
 
-  BenchSpec spec;
+  bench::BenchSpec spec;
   spec.runs = options.runs;
   spec.threads = options.threads;
   spec.measured_steps = static_cast<int>(options.seconds / spec.dt_s + 0.5);
@@ -276,16 +186,16 @@ int BenchCommand(const BenchOptions& options) {
   std::vector<std::string> notes;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const NamedScene& s = scenes[i];
-    std::vector<CrowdMeasure> measures = {MeasureTauwalk(s.scene, spec)};
+    std::vector<CrowdMeasure> measures = {bench::MeasureTauwalk(s.scene, spec)};
     if (options.no_detour) {
       // tauwalk alone, as asked.
-    } else if (s.scene.actors.size() > static_cast<std::size_t>(kDetourCrowdMostAgents)) {
+    } else if (s.scene.actors.size() > static_cast<std::size_t>(bench::kDetourCrowdMostAgents)) {
       notes.push_back(
           fmt::format("{}: DetourCrowd not run: its proximity grid links up to 4 items per "
                       "agent with 16 bits, enough for {} agents, not {}",
-                      s.name, kDetourCrowdMostAgents, s.scene.actors.size()));
+                      s.name, bench::kDetourCrowdMostAgents, s.scene.actors.size()));
     } else {
-      Result<CrowdMeasure> detour = MeasureDetourCrowd(s.scene, spec);
+      Result<CrowdMeasure> detour = bench::MeasureDetourCrowd(s.scene, spec);
       if (!detour.ok()) {
         PrintErrors(detour.errors());
         return kExitFailure;
@@ -301,11 +211,11 @@ int BenchCommand(const BenchOptions& options) {
            fmt::format("{}/{}", q.arrived, q.actors), fmt::format("{:.3f}", q.overlaps_per_actor),
            fmt::format("{:.3f}", q.obstacle_hits_per_actor)});
       if (sweep) {
-        const SweepPoint& p = sweep->points[i];
+        const bench::SweepPoint& p = sweep->points[i];
         const std::size_t system = m.system == "tauwalk" ? 0 : 1;
-        GrowthSeries& series =
+        bench::GrowthSeries& series =
             sweep->panels[p.panel].series[system * sweep->families[p.panel] + p.line];
-        series.points.push_back({PanelX(p.panel, s.scene), m.median_ns(), s.name});
+        series.points.push_back({bench::PanelX(p.panel, s.scene), m.median_ns(), s.name});
       }
     }
     if (measures.size() == 2) {
@@ -328,9 +238,9 @@ int BenchCommand(const BenchOptions& options) {
     caption.push_back(
         fmt::format("DetourCrowd on tauwalk's navigation mesh, RecastDemo's "
                     "settings; not run above {} agents (its proximity grid's 16-bit links).",
-                    kDetourCrowdMostAgents));
+                    bench::kDetourCrowdMostAgents));
   }
-  if (!plot->Commit(GrowthPlotSvg("tauwalk bench --growth: time per actor-step as the crowd "
+  if (!plot->Commit(bench::GrowthPlotSvg("tauwalk bench --growth: time per actor-step as the crowd "
                                   "grows",
                                   caption, sweep->panels))) {
     PrintError(fmt::format("{}: {}", options.growth.output, plot->error()));

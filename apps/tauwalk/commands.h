@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tauwalk/animation/pose_synthesis.h"
+#include "bench/support/growth_sweep.h"
 #include "tauwalk/eval/realism.h"
 #include "tauwalk/sim/sim_config.h"
 
@@ -66,19 +67,8 @@ int ViewCommand(const ViewOptions& options);
 
 // `tauwalk bench --growth OUT.svg`: how the time per actor-step grows, in three sweeps of
 // scene::CrowdGridScene, each a panel of the plot written to OUT.svg.
-struct GrowthOptions {
+struct GrowthOptions : bench::SweepOptions {
   std::string output;  // The plot; empty: no sweep.
-  // The reference crowd: this many actors on the default 200 m square. The obstacle and density
-  // sweeps have this many actors; the actors sweep keeps its density.
-  int crowd = 10000;
-  // Actors, on squares scaled to keep the reference crowd's density; one line per entry of
-  // `actor_boxes`, boxes per 200 m square, scaled with the square.
-  std::vector<int> actors = {1000, 2000, 5000, 10000, 20000, 50000, 100000};
-  std::vector<int> actor_boxes = {0, 1000};
-  // The reference crowd among them (not more: boxes keep starts 1.7 m off, and 3000 boxes on the
-  // 200 m square leave room for 9,102 of 10,000 actors; 10,000 boxes, of which 5,274 fit, for 2,016).
-  std::vector<int> boxes = {0, 100, 300, 1000, 2000};
-  std::vector<double> sides = {400, 283, 200, 141, 100};  // The reference crowd on them. [m]
 };
 
 struct BenchOptions {

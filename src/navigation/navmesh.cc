@@ -397,9 +397,24 @@ const NavMeshConfig& NavMesh::config() const {
   return state_->config;
 }
 
-const dtNavMesh* NavMesh::detour_mesh() const {
+DetourTiles NavMesh::detour_tiles() const {
   TAUWALK_ASSERT(state_);
-  return state_->mesh.get();
+  const dtNavMesh& mesh = *state_->mesh;
+  const dtNavMeshParams& params = *mesh.getParams();
+  DetourTiles out;
+  out.tiling.origin = Vec3(params.orig[0], params.orig[1], params.orig[2]);
+  out.tiling.tile_width_m = params.tileWidth;
+  out.tiling.tile_height_m = params.tileHeight;
+  out.tiling.max_tiles = params.maxTiles;
+  out.tiling.max_polys_per_tile = params.maxPolys;
+  // Tiles are handed out from the front of Detour's free list: index order is the order added.
+  for (int i = 0; i < mesh.getMaxTiles(); ++i) {
+    const dtMeshTile* tile = mesh.getTile(i);
+    if (tile == nullptr || tile->header == nullptr || tile->data == nullptr) continue;
+    out.tiles.emplace_back(reinterpret_cast<const std::byte*>(tile->data),
+                           static_cast<std::size_t>(tile->dataSize));
+  }
+  return out;
 }
 
 const NavMeshStats& NavMesh::stats() const {

@@ -7,6 +7,7 @@
 // points give the same route, bit for bit, whatever the thread count used to build it).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <span>
@@ -17,11 +18,26 @@
 #include "tauwalk/navigation/route.h"
 #include "tauwalk/world/world.h"
 
-class dtNavMesh;  // Detour's, for the DetourCrowd comparison only (detour_mesh).
 
 namespace tauwalk::navigation {
 
 struct NavMeshState;  // Detour's mesh and queries, private to src/navigation.
+
+// How Detour lays the tiles out (its dtNavMeshParams), as plain numbers.
+struct DetourTiling {
+  Vec3 origin;                   // The corner of tile (0, 0). [m] [world, y up]
+  double tile_width_m = 0.0;     // Along x. [m] [> 0]
+  double tile_height_m = 0.0;    // Along z (Detour's name). [m] [> 0]
+  int max_tiles = 0;             // [> 0]
+  int max_polys_per_tile = 0;    // [> 0]
+};
+
+// A mesh as Detour stores it: each tile's data as dtNavMesh::addTile takes it (the format of
+// Detour's own saved meshes), in the order the tiles were added.
+struct DetourTiles {
+  DetourTiling tiling;
+  std::vector<std::span<const std::byte>> tiles;  // Opaque bytes; valid while the NavMesh lives.
+};
 
 struct NavMeshConfig {
   // Radius of the walker's body: the mesh keeps this far from every planned obstacle, rounded up
@@ -113,9 +129,10 @@ class NavMesh {
   // tile in a fixed order: for debug drawing and reports. [m] [world, (x, z)]
   std::vector<std::vector<Vec2>> Polygons() const;
 
-  // Detour's mesh itself, so that `tauwalk bench` can run DetourCrowd on the very mesh tauwalk
-  // routes on. Nothing else should need it: routes come from FindRoute.
-  const dtNavMesh* detour_mesh() const;
+  // The mesh as Detour's own tile data, for a program that loads the very mesh tauwalk routes on
+  // into Detour itself (`tauwalk bench` runs DetourCrowd on it). Nothing else should need it:
+  // routes come from FindRoute. The bytes stay valid while the NavMesh lives.
+  DetourTiles detour_tiles() const;
 
  private:
   explicit NavMesh(std::unique_ptr<NavMeshState> state);

@@ -1,4 +1,4 @@
-#include "growth_plot.h"
+#include "bench/support/growth_plot.h"
 
 #include <fmt/format.h>
 
@@ -11,7 +11,7 @@
 
 #include "tauwalk/report/chart.h"
 
-namespace tauwalk::cli {
+namespace tauwalk::bench {
 namespace {
 
 using report::chart::Chart;
@@ -187,4 +187,4 @@ std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::str
   return out;
 }
 
-}  // namespace tauwalk::cli
+}  // namespace tauwalk::bench

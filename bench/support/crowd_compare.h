@@ -9,7 +9,7 @@
 #include "tauwalk/core/result.h"
 #include "tauwalk/scene/scene_desc.h"
 
-namespace tauwalk::cli {
+namespace tauwalk::bench {
 
 struct BenchSpec {
   double dt_s = 1.0 / 60.0;
@@ -52,4 +52,4 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
 // the mesh, an agent off it).
 Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const BenchSpec& spec);
 
-}  // namespace tauwalk::cli
+}  // namespace tauwalk::bench

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace tauwalk::cli {
+namespace tauwalk::bench {
 
 struct GrowthPoint {
   double x = 0.0;     // The panel's quantity, as the scene has it (not as asked for).
@@ -34,4 +34,4 @@ struct GrowthPanel {
 std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::string>& caption,
                           const std::vector<GrowthPanel>& panels);
 
-}  // namespace tauwalk::cli
+}  // namespace tauwalk::bench

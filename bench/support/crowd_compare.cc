@@ -1,6 +1,8 @@
-#include "crowd_compare.h"
+#include "bench/support/crowd_compare.h"
+#include "tauwalk/core/statistics.h"
 
 #include <DetourCrowd.h>
+#include <DetourAlloc.h>
 #include <DetourNavMesh.h>
 #include <DetourNavMeshQuery.h>
 #include <fmt/core.h>
@@ -10,17 +12,22 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <optional>
+#include <span>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "tauwalk/body/body.h"
 #include "tauwalk/navigation/navmesh.h"
 #include "tauwalk/sim/crowd.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::cli {
+namespace tauwalk::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -28,7 +35,6 @@ using Clock = std::chrono::steady_clock;
 constexpr int kSampleEverySteps = 6;    // 10 Hz at 60 Hz.
 constexpr int kBenchHistorySteps = 16;  // SimConfig::history_steps of tauwalk's crowd.
 constexpr double kArrivedWithinM = 0.5;
-constexpr double kKneeHeightM = 0.5;  // Boxes above this are bumped into, not stepped over.
 // DetourCrowd as the figures were measured: RecastDemo's crowd tool, agents of 0.3 m at
 // 1.4 m/s.
 constexpr float kDetourRadius = 0.3f;
@@ -38,19 +44,17 @@ constexpr float kDetourSpeed = 1.4f;
 
 std::size_t HeapInUse() { return mallinfo2().uordblks; }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // Counts, from positions sampled over time, the onsets of two bodies overlapping and of a body
-// entering a box taller than the knee.
+// entering a box taller than its knee (body::Body::knee_height of the scene's actor: lower boxes
+// are stepped over, not bumped into).
 class QualityMeter {
  public:
-  QualityMeter(const world::World& world, std::vector<double> radii)
-      : world_(world), radii_(std::move(radii)), in_box_(radii_.size(), false) {
+  QualityMeter(const world::World& world, std::vector<double> radii,
+               std::vector<double> knee_heights)
+      : world_(world),
+        radii_(std::move(radii)),
+        knees_(std::move(knee_heights)),
+        in_box_(radii_.size(), false) {
     for (const double r : radii_) largest_ = std::max(largest_, r);
   }
 
@@ -85,7 +89,7 @@ class QualityMeter {
       for (const ObstacleId id : ids_) {
         const world::Obstacle& o = world_.obstacle(id);
         inside =
-            inside || (o.height > kKneeHeightM && world::DistanceTo(o, positions[i]) < radii_[i]);
+            inside || (o.height > knees_[i] && world::DistanceTo(o, positions[i]) < radii_[i]);
       }
       if (inside && !in_box_[i]) ++hits_;
       in_box_[i] = inside;
@@ -104,6 +108,7 @@ class QualityMeter {
 
   const world::World& world_;
   std::vector<double> radii_;
+  std::vector<double> knees_;  // [m]
   double largest_ = 0.0;
   std::vector<bool> in_box_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
@@ -126,6 +131,57 @@ CrowdQuality Judge(const QualityMeter& meter, const std::vector<Vec2>& positions
   return q;
 }
 
+// The bodies of the scene's actors (body::MakeBody), as tauwalk's crowd makes them. The scene
+// was validated: every body can be made.
+std::vector<body::Body> Bodies(const scene::SceneDesc& scene) {
+  std::vector<body::Body> bodies;
+  bodies.reserve(scene.actors.size());
+  for (const scene::ActorDesc& a : scene.actors) {
+    bodies.push_back(body::MakeBody(a.height, a.speed, a.body).value());
+  }
+  return bodies;
+}
+
+// Each actor's knee height, which the meter judges both systems' bodies by. [m]
+std::vector<double> KneeHeights(const scene::SceneDesc& scene) {
+  std::vector<double> knees;
+  for (const body::Body& b : Bodies(scene)) knees.push_back(b.knee_height);
+  return knees;
+}
+
+// DetourCrowd's own mesh, loaded from the tiles of the one tauwalk routes on (as Detour loads a
+// saved mesh): each tile's bytes copied into Detour's allocation, which the mesh then owns.
+using DetourMeshPtr = std::unique_ptr<dtNavMesh, decltype(&dtFreeNavMesh)>;
+Result<DetourMeshPtr> LoadDetourMesh(const navigation::DetourTiles& tiles) {
+  DetourMeshPtr mesh(dtAllocNavMesh(), &dtFreeNavMesh);
+  dtNavMeshParams params{};
+  params.orig[0] = static_cast<float>(tiles.tiling.origin.x());
+  params.orig[1] = static_cast<float>(tiles.tiling.origin.y());
+  params.orig[2] = static_cast<float>(tiles.tiling.origin.z());
+  params.tileWidth = static_cast<float>(tiles.tiling.tile_width_m);
+  params.tileHeight = static_cast<float>(tiles.tiling.tile_height_m);
+  params.maxTiles = tiles.tiling.max_tiles;
+  params.maxPolys = tiles.tiling.max_polys_per_tile;
+  if (!mesh || dtStatusFailed(mesh->init(&params))) {
+    return Error{ErrorCode::kUnsupported, "", "", "dtNavMesh::init failed (out of memory?)"};
+  }
+  for (std::size_t k = 0; k < tiles.tiles.size(); ++k) {
+    const std::span<const std::byte> bytes = tiles.tiles[k];
+    const int size = static_cast<int>(bytes.size());
+    auto* data = static_cast<unsigned char*>(dtAlloc(size, DT_ALLOC_PERM));
+    if (data == nullptr) {
+      return Error{ErrorCode::kUnsupported, "", "", "out of memory for the DetourCrowd mesh"};
+    }
+    std::memcpy(data, bytes.data(), bytes.size());
+    if (dtStatusFailed(mesh->addTile(data, size, DT_TILE_FREE_DATA, 0, nullptr))) {
+      dtFree(data);
+      return Error{ErrorCode::kUnsupported, "", "",
+                   "dtNavMesh::addTile failed on tile " + std::to_string(k)};
+    }
+  }
+  return mesh;
+}
+
 // One run of a crowd just set up (heap in use `heap_before` when it was begun, plus
 // `extra_bytes` held for it elsewhere): `step` advances it, `positions` reads it. Always timed;
 // the first run is also judged (sampling outside the timed steps); the heap is taken on the last,
@@ -137,7 +193,7 @@ void MeasureRun(int run, const BenchSpec& spec, const world::World& world,
                 PositionsFn&& positions, CrowdMeasure& m) {
   const double actors = static_cast<double>(std::max<std::size_t>(scene.actors.size(), 1));
   std::optional<QualityMeter> meter;
-  if (run == 0) meter.emplace(world, radii);
+  if (run == 0) meter.emplace(world, radii, KneeHeights(scene));
   for (int i = 0; i < spec.warmup_steps; ++i) step();
   double ns = 0.0;
   for (int i = 0; i < spec.measured_steps; ++i) {
@@ -184,9 +240,7 @@ CrowdMeasure MeasureTauwalk(const scene::SceneDesc& scene, const BenchSpec& spec
   CrowdMeasure m;
   m.system = "tauwalk";
   std::vector<double> radii;
-  for (const scene::ActorDesc& a : scene.actors) {
-    radii.push_back(0.5 * body::MakeBody(a.height, a.speed, a.body).value().shoulder_width);
-  }
+  for (const body::Body& b : Bodies(scene)) radii.push_back(0.5 * b.shoulder_width);
   std::vector<Vec2> positions(scene.actors.size());
   for (int run = 0; run < spec.runs; ++run) {
     const std::size_t heap_before = HeapInUse();
@@ -218,13 +272,17 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
     points.push_back(a.goal);
   }
   // The mesh tauwalk routes on (navigation::NavMesh, the same build), kept clear by the agents'
-  // radius.
+  // radius, loaded into DetourCrowd's own dtNavMesh; tauwalk's is let go once copied.
   navigation::NavMeshConfig mesh_config;
   mesh_config.agent_radius = kDetourRadius;
   const std::size_t heap_before_mesh = HeapInUse();
   const Clock::time_point mesh_begin = Clock::now();
-  Result<navigation::NavMesh> mesh = navigation::NavMesh::Build(world, points, mesh_config);
-  if (!mesh.ok()) return mesh.errors();
+  Result<DetourMeshPtr> detour_mesh = [&]() -> Result<DetourMeshPtr> {
+    Result<navigation::NavMesh> mesh = navigation::NavMesh::Build(world, points, mesh_config);
+    if (!mesh.ok()) return mesh.errors();
+    return LoadDetourMesh(mesh->detour_tiles());
+  }();
+  if (!detour_mesh.ok()) return detour_mesh.errors();
   // Counted with the crowd's own, as tauwalk's crowd builds its mesh inside.
   const double mesh_s = Seconds(mesh_begin);
   const std::size_t mesh_bytes = HeapInUse() - heap_before_mesh;
@@ -238,9 +296,7 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
     const std::size_t heap_before = HeapInUse();
     const Clock::time_point begin = Clock::now();
     std::unique_ptr<dtCrowd, decltype(&dtFreeCrowd)> crowd(dtAllocCrowd(), &dtFreeCrowd);
-    // dtCrowd::init takes the mesh as mutable; it only queries it.
-    if (!crowd ||
-        !crowd->init(std::max(n, 1), kDetourRadius, const_cast<dtNavMesh*>(mesh->detour_mesh()))) {
+    if (!crowd || !crowd->init(std::max(n, 1), kDetourRadius, detour_mesh->get())) {
       return Error{ErrorCode::kInvalidValue, "", "", "DetourCrowd could not be set up"};
     }
     // RecastDemo's four obstacle avoidance qualities (CrowdTool), the agents using the last.
@@ -298,4 +354,4 @@ Result<CrowdMeasure> MeasureDetourCrowd(const scene::SceneDesc& scene, const Ben
   return m;
 }
 
-}  // namespace tauwalk::cli
+}  // namespace tauwalk::bench
