@@ -1,4 +1,5 @@
 #include "tauwalk/eval/animation_metrics.h"
+#include "tauwalk/core/statistics.h"
 
 #include <algorithm>
 #include <array>
@@ -56,14 +57,6 @@ Leg FindLeg(const Skeleton& skeleton, const std::string& side) {
   leg.ball = skeleton.Find(side + "ToeBase");
   leg.toe = EndSiteIndex(skeleton, leg.ball);
   return leg;
-}
-
-// The upper median (sorted[n / 2]); 0 for no values.
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
 }
 
 // Angle between two vectors; 0 when either has no direction. [deg]

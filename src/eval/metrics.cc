@@ -1,4 +1,5 @@
 #include "tauwalk/eval/metrics.h"
+#include "tauwalk/core/statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,14 +35,6 @@ constexpr double kMinLengthM = 1e-9;
 constexpr double kEpisodeGapS = 1e-9;
 
 // ---------------------------------------------------------------- small helpers
-
-// The upper median (sorted[n / 2]), as bvhcheck.py takes it; 0 for no values.
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 // Footstep indices in landing order. The record promises landing order already; a stable sort by
 // land_s keeps it when it holds (tracecheck.py sorts the same way) and repairs it when it does not.

@@ -593,16 +593,9 @@ void AppendSteerBench(std::string& out, const eval::SteerBenchScores& scores) {
   out += "<p>Obstacles low enough to step over are not counted as collisions.</p>\n";
 }
 
+// The cell's class: the status's name, "na" for n/a (a class holds no '/').
 const char* StatusClass(eval::RealismStatus status) {
-  switch (status) {
-    case eval::RealismStatus::kWithin:
-      return "within";
-    case eval::RealismStatus::kOutside:
-      return "outside";
-    case eval::RealismStatus::kNotApplicable:
-      return "na";
-  }
-  return "na";
+  return status == eval::RealismStatus::kNotApplicable ? "na" : eval::RealismStatusName(status);
 }
 
 void AppendRealism(std::string& out, const std::vector<eval::RealismTable>& tables,

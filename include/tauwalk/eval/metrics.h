@@ -2,8 +2,8 @@
 // the planner intended): gait, crossings, clearances, contacts. They agree with the reference
 // checkers in shared/tools (tracecheck.py) on the same run.
 //
-// Conventions: a median is the upper median of the sorted values (sorted[n / 2]), as bvhcheck.py
-// takes it, so the two agree on even counts. Figures that have nothing to measure are 0, never NaN.
+// Conventions: a median is tauwalk::Median (core/statistics.h), the upper median of the sorted
+// values (sorted[n / 2]), as bvhcheck.py takes it, so the two agree on even counts. Figures that have nothing to measure are 0, never NaN.
 #pragma once
 
 #include <string>
