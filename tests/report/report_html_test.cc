@@ -1,4 +1,4 @@
-#include "tauwalk/io/report_html.h"
+#include "tauwalk/report/report_html.h"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,20 @@
 #include "support/obstacles.h"
 #include "tauwalk/sim/simulation.h"
 
-namespace tauwalk::io {
+namespace tauwalk::report {
 namespace {
+
+// A realism row as the report shows it: only the texts and the status matter to it.
+eval::RealismRow RealismRow(std::string figure, std::string measured, std::string reference,
+                            eval::RealismStatus status, std::string source) {
+  eval::RealismRow row;
+  row.figure = std::move(figure);
+  row.measured = std::move(measured);
+  row.range.reference = std::move(reference);
+  row.range.source = std::move(source);
+  row.status = status;
+  return row;
+}
 
 // How often `needle` occurs in `text`.
 std::size_t Count(std::string_view text, std::string_view needle) {
@@ -40,9 +52,9 @@ std::string ElementWithTitle(const std::string& html, const std::string& title) 
 class ReportHtmlTest : public ::testing::Test {
  protected:
   ReportHtmlTest()
-      : world_(testing::MakeTestScene()),
-        run_(testing::MakeTestRun(world_)),
-        metrics_(testing::MakeTestMetrics(world_)) {
+      : world_(io::testing::MakeTestScene()),
+        run_(io::testing::MakeTestRun(world_)),
+        metrics_(io::testing::MakeTestMetrics(world_)) {
     run_.actors[0].route = {{0.0, 0.0}, {10.0, -0.5}, {25.0, 0.0}};
     run_.actors[0].stance_left = {0.0, -0.05};
     run_.actors[0].stance_right = {0.0, 0.05};
@@ -163,12 +175,12 @@ TEST_F(ReportHtmlTest, ColoursObstaclesByWhatWasDoneWithThem) {
 }
 
 TEST_F(ReportHtmlTest, PlannedAndUntouchedObstacles) {
-  scene::SceneDesc scene = testing::MakeTestScene();
+  scene::SceneDesc scene = io::testing::MakeTestScene();
   scene.obstacles.push_back(test_support::BoxObstacle("shop", {10.0, 6.0}, {12.0, 4.0}, 6.0));
   scene.obstacles.push_back(test_support::CylinderObstacle("bin", {20.0, 3.0}, 0.3, 1.0));
   const world::World world(scene);
   const std::string html =
-      ReportToHtml(world, testing::MakeTestRun(world), testing::MakeTestMetrics(world));
+      ReportToHtml(world, io::testing::MakeTestRun(world), io::testing::MakeTestMetrics(world));
   EXPECT_EQ(ElementWithTitle(html, "shop:").rfind("<rect class=\"ob planned\"", 0), 0u) << html;
   EXPECT_EQ(ElementWithTitle(html, "bin:").rfind("<circle class=\"ob other\"", 0), 0u);
 }
@@ -184,14 +196,15 @@ TEST_F(ReportHtmlTest, YawedBoxIsRotatedCounterClockwiseOnThePage) {
 
 TEST_F(ReportHtmlTest, EscapesNamesFromTheScene) {
   const std::string nasty = "a<b&\"c\"";
-  scene::SceneDesc scene = testing::MakeTestScene();
+  scene::SceneDesc scene = io::testing::MakeTestScene();
   scene.obstacles[1].id = nasty;  // The can.
   const world::World world(scene);
-  record::RunRecord run = testing::MakeTestRun(world);
+  record::RunRecord run = io::testing::MakeTestRun(world);
   run.scene_name = nasty;
   run.actors[0].name = nasty;
-  eval::RunMetrics metrics = testing::MakeTestMetrics(world);
-  std::vector<ReportRealismTable> realism = {{nasty, 1, 2, {{nasty, "1 m", "<2", "within", "&"}}}};
+  eval::RunMetrics metrics = io::testing::MakeTestMetrics(world);
+  std::vector<eval::RealismTable> realism = {
+      {nasty, 1, 2, {RealismRow(nasty, "1 m", "<2", eval::RealismStatus::kWithin, "&")}}};
   const std::string html = ReportToHtml(world, run, metrics, nullptr, realism);
   EXPECT_EQ(html.find(nasty), std::string::npos);
   EXPECT_EQ(html.find("<2"), std::string::npos);
@@ -203,8 +216,12 @@ TEST_F(ReportHtmlTest, EscapesNamesFromTheScene) {
 TEST_F(ReportHtmlTest, SameInputSameBytes) {
   eval::SteerBenchScores scores;
   scores.mean.actors = 2;
-  std::vector<ReportRealismTable> realism = {
-      {"walker", 1, 1, {{"Walking speed", "1.33 m/s", "1.27–1.46 m/s", "within", "§3"}}}};
+  std::vector<eval::RealismTable> realism = {
+      {"walker",
+       1,
+       1,
+       {RealismRow("Walking speed", "1.33 m/s", "1.27–1.46 m/s", eval::RealismStatus::kWithin,
+                   "§3")}}};
   const std::string a = ReportToHtml(world_, run_, metrics_, &scores, realism);
   const std::string b = ReportToHtml(world_, run_, metrics_, &scores, realism);
   EXPECT_EQ(a, b);
@@ -219,12 +236,14 @@ TEST_F(ReportHtmlTest, RealismTablesAndSteerBenchScores) {
   scores.mean.time_s = 19.4;
   scores.mean.effort_j_per_kg = 61.23;
   scores.mean.length_ratio = 1.0234;
-  std::vector<ReportRealismTable> realism = {
+  std::vector<eval::RealismTable> realism = {
       {"walker",
        1,
        2,
-       {{"Walking speed", "1.33 m/s", "1.27–1.46 m/s", "within", "§3 Comfortable gait speed"},
-        {"Cadence", "130.0 steps/min", "117 ± 9 steps/min", "outside", "§3 Self-selected"}}},
+       {RealismRow("Walking speed", "1.33 m/s", "1.27–1.46 m/s", eval::RealismStatus::kWithin,
+                   "§3 Comfortable gait speed"),
+        RealismRow("Cadence", "130.0 steps/min", "117 ± 9 steps/min",
+                   eval::RealismStatus::kOutside, "§3 Self-selected")}},
       {"stander", 0, 0, {}}};
   ReportOptions options;
   options.detailed_realism_actors = 1;
@@ -361,7 +380,7 @@ std::string TwoDecimals(double x) {
 // rail, and passes the post; the stander's lane, 5 m to the side, is clear.
 class ReportDetailTest : public ::testing::Test {
  protected:
-  ReportDetailTest() : scene_(testing::MakeTestScene()), world_(scene_) {
+  ReportDetailTest() : scene_(io::testing::MakeTestScene()), world_(scene_) {
     run_ = sim::Simulate(scene_, world_).value();
     metrics_ = eval::Evaluate(world_, run_);
   }
@@ -553,4 +572,4 @@ TEST_F(ReportDetailTest, SameRunSameBytes) {
 }
 
 }  // namespace
-}  // namespace tauwalk::io
+}  // namespace tauwalk::report

@@ -1,12 +1,12 @@
 // `tauwalk bench --growth`'s plot: panels of time per actor-step against one quantity of the scene
 // (actors, boxes, density), a line per system and scene family, drawn as one standalone SVG in
-// report.html's chart style (tauwalk/io/chart.h).
+// report.html's chart style (tauwalk/report/chart.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace tauwalk::cli {
+namespace tauwalk::bench {
 
 struct GrowthPoint {
   double x = 0.0;     // The panel's quantity, as the scene has it (not as asked for).
@@ -34,4 +34,4 @@ struct GrowthPanel {
 std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::string>& caption,
                           const std::vector<GrowthPanel>& panels);
 
-}  // namespace tauwalk::cli
+}  // namespace tauwalk::bench

@@ -1,4 +1,4 @@
-#include "tauwalk/io/report_html.h"
+#include "tauwalk/report/report_html.h"
 
 #include <fmt/format.h>
 
@@ -12,15 +12,15 @@
 #include <string_view>
 #include <vector>
 
-#include "io/report_parts.h"
+#include "report/report_parts.h"
 
-namespace tauwalk::io {
+namespace tauwalk::report {
 namespace {
 
-using report::CodePoints;
-using report::Escape;
-using report::Fixed;
-using report::ObstacleName;
+using parts::CodePoints;
+using parts::Escape;
+using parts::Fixed;
+using parts::ObstacleName;
 
 // The map's user unit is the centimetre: every coordinate is an integer, which keeps a crowd's
 // thousands of footprints small and the bytes independent of floating-point printing.
@@ -324,7 +324,7 @@ void AppendFoot(std::string& out, const record::Footstep& step, double foot_leng
 void AppendActor(std::string& out, const record::ActorRecord& actor, std::size_t index, const Frame& f,
                  bool footprints) {
   out += fmt::format("<g class=\"actor\" style=\"color:{}\"><title>{}</title>\n",
-                     report::ActorColour(index), Escape(actor.name));
+                     parts::ActorColour(index), Escape(actor.name));
   std::string points;
   for (const Vec2& corner : actor.route) {
     if (!IsFinite(corner)) continue;
@@ -593,19 +593,18 @@ void AppendSteerBench(std::string& out, const eval::SteerBenchScores& scores) {
   out += "<p>Obstacles low enough to step over are not counted as collisions.</p>\n";
 }
 
-const char* StatusClass(const std::string& status) {
-  if (status == "within") return "within";
-  if (status == "outside") return "outside";
-  return "na";
+// The cell's class: the status's name, "na" for n/a (a class holds no '/').
+const char* StatusClass(eval::RealismStatus status) {
+  return status == eval::RealismStatus::kNotApplicable ? "na" : eval::RealismStatusName(status);
 }
 
-void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tables,
+void AppendRealism(std::string& out, const std::vector<eval::RealismTable>& tables,
                    const ReportOptions& options) {
   out += "<h2>Realism: measured figures against human reference ranges</h2>\n";
   const std::size_t detailed = std::min(
       tables.size(), static_cast<std::size_t>(std::max(0, options.detailed_realism_actors)));
   for (std::size_t i = 0; i < detailed; ++i) {
-    const ReportRealismTable& t = tables[i];
+    const eval::RealismTable& t = tables[i];
     out += fmt::format(
         "<details{}><summary>{}: {} of {} figures within the human reference "
         "range</summary>\n",
@@ -613,12 +612,12 @@ void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tabl
     out +=
         "<table><tr><th>figure</th><th>measured</th><th>human reference</th><th>status</th>"
         "<th>source</th></tr>\n";
-    for (const ReportRealismRow& r : t.rows) {
+    for (const eval::RealismRow& r : t.rows) {
       out += fmt::format(
           "<tr><td>{}</td><td class=\"n\">{}</td><td>{}</td><td class=\"{}\">{}</td><td>{}</td>"
           "</tr>\n",
-          Escape(r.figure), Escape(r.measured), Escape(r.reference), StatusClass(r.status),
-          Escape(r.status), Escape(r.source));
+          Escape(r.figure), Escape(r.measured), Escape(r.range.reference), StatusClass(r.status),
+          eval::RealismStatusName(r.status), Escape(r.range.source));
     }
     out += "</table></details>\n";
   }
@@ -639,7 +638,7 @@ void AppendRealism(std::string& out, const std::vector<ReportRealismTable>& tabl
 
 std::string ReportToHtml(const world::World& world, const record::RunRecord& run,
                          const eval::RunMetrics& metrics, const eval::SteerBenchScores* steerbench,
-                         const std::vector<ReportRealismTable>& realism,
+                         const std::vector<eval::RealismTable>& realism,
                          const ReportOptions& options) {
   int reached = 0;
   double duration = 0.0;
@@ -652,7 +651,7 @@ std::string ReportToHtml(const world::World& world, const record::RunRecord& run
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += fmt::format("<title>tauwalk run: {}</title>\n", scene);
-  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, report::DetailStyle());
+  out += fmt::format("<style>\n{}{}</style>\n</head>\n<body>\n", kPageStyle, parts::DetailStyle());
   out += fmt::format("<h1>tauwalk run: {}</h1>\n", scene);
   out += fmt::format(
       "<p class=\"facts\"><span>{} {}</span><span>{} of {} reached the goal</span><span>run {} s "
@@ -682,12 +681,12 @@ std::string ReportToHtml(const world::World& world, const record::RunRecord& run
   out += "</div>\n";
 
   AppendActorTable(out, run, metrics);
-  report::AppendSideViews(out, world, run, metrics, options);
-  report::AppendTimelines(out, world, run, metrics, options);
+  parts::AppendSideViews(out, world, run, metrics, options);
+  parts::AppendTimelines(out, world, run, metrics, options);
   if (steerbench != nullptr) AppendSteerBench(out, *steerbench);
   if (!realism.empty()) AppendRealism(out, realism, options);
   out += "</body>\n</html>\n";
   return out;
 }
 
-}  // namespace tauwalk::io
+}  // namespace tauwalk::report
