@@ -5,3 +5,11 @@ foreach(dir core scene world navigation body record perception affordance steeri
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The layers of DESIGN.md, as src/CMakeLists.txt orders the modules and each declares what it uses:
+# fails, naming file and line, on an include of a module that is not declared (tools/check_layers.py).
+find_program(TAUWALK_PYTHON3 python3 HINTS /usr/bin)
+if(TAUWALK_PYTHON3)
+  add_test(NAME layers COMMAND "${TAUWALK_PYTHON3}" "${PROJECT_SOURCE_DIR}/tools/check_layers.py"
+                               "${PROJECT_SOURCE_DIR}")
+endif()
