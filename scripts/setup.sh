@@ -15,8 +15,9 @@ packages=(
   libcpp-httplib-dev pkg-config
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   python3
-  # Real consumers of our exports, run by tests/consumers: Blender imports the BVH files.
-  blender
+  # Real consumers of our exports, run by tests/consumers: Blender imports the BVH files and
+  # scene.glb; its glTF importer needs numpy, which blender only recommends.
+  blender python3-numpy
   # The browser the report and viewer tests drive headless (tests/browser, through playwright-core).
   chromium
 )
