@@ -4,7 +4,7 @@ find_package(RecastNavigation REQUIRED COMPONENTS Recast Detour DetourCrowd)
 find_package(Threads REQUIRED)
 
 tauwalk_module(navigation
-  SOURCES footprint.cc navmesh.cc navmesh_config.cc number_text.cc route_search.cc
+  SOURCES footprint.cc navmesh.cc navmesh_config.cc route_search.cc
           tile_builder.cc
   DEPENDS tauwalk::core tauwalk::world
   PRIVATE_DEPENDS RecastNavigation::Recast RecastNavigation::Detour Threads::Threads)

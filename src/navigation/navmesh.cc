@@ -12,9 +12,9 @@
 #include <utility>
 
 #include "navigation/navmesh_state.h"
-#include "navigation/number_text.h"
 #include "navigation/tile_builder.h"
 #include "tauwalk/core/assert.h"
+#include "tauwalk/core/number_text.h"
 
 namespace tauwalk::navigation {
 namespace {

@@ -2,7 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "navigation/number_text.h"
+#include "tauwalk/core/number_text.h"
+#include "tauwalk/core/range_check.h"
 #include "tauwalk/navigation/navmesh.h"
 
 namespace tauwalk::navigation {
@@ -14,20 +15,6 @@ constexpr double kMinTileCells = 16.0;
 // Polygon vertices are 16-bit cell coordinates within a tile, and a tile's cells are allocated at
 // once: 4096^2 cells is 16 M.
 constexpr double kMaxTileCells = 4096.0;
-
-struct RangeCheck {
-  const char* path;
-  double value;
-  double lo;
-  double hi;
-  const char* unit;
-};
-
-Error OutOfRange(const RangeCheck& r) {
-  return Error{ErrorCode::kInvalidValue, "", r.path,
-               "expected a value in [" + FormatNumber(r.lo) + ", " + FormatNumber(r.hi) + "]" +
-                   r.unit + ", got " + FormatNumber(r.value)};
-}
 
 // The limits that tie two fields together, once each is in range.
 void CheckCellCounts(const NavMeshConfig& c, std::vector<Error>& errors) {
@@ -53,18 +40,15 @@ void CheckCellCounts(const NavMeshConfig& c, std::vector<Error>& errors) {
 
 Status ValidateConfig(const NavMeshConfig& c) {
   const RangeCheck checks[] = {
-      {"agent_radius", c.agent_radius, 0.01, 5.0, " m"},
-      {"cell_size", c.cell_size, 0.01, 1.0, " m"},
-      {"tile_size", c.tile_size, 1.0, 1000.0, " m"},
-      {"margin", c.margin, 0.0, 1000.0, " m"},
-      {"snap_distance", c.snap_distance, 0.0, 100.0, " m"},
-      {"build_threads", double(c.build_threads), 0.0, 256.0, ""},
+      {"agent_radius", c.agent_radius, 0.01, 5.0, false, " m"},
+      {"cell_size", c.cell_size, 0.01, 1.0, false, " m"},
+      {"tile_size", c.tile_size, 1.0, 1000.0, false, " m"},
+      {"margin", c.margin, 0.0, 1000.0, false, " m"},
+      {"snap_distance", c.snap_distance, 0.0, 100.0, false, " m"},
+      {"build_threads", double(c.build_threads), 0.0, 256.0, false, ""},
   };
   std::vector<Error> errors;
-  for (const RangeCheck& r : checks) {
-    if (!std::isfinite(r.value) || r.value < r.lo || r.value > r.hi)
-      errors.push_back(OutOfRange(r));
-  }
+  CheckRanges(checks, RangeText::kShortest, errors);
   if (errors.empty()) CheckCellCounts(c, errors);
   return errors;
 }

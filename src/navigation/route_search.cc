@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "navigation/navmesh_state.h"
-#include "navigation/number_text.h"
+#include "tauwalk/core/number_text.h"
 
 namespace tauwalk::navigation {
 namespace {

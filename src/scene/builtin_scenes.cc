@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "scene/number_text.h"
 #include "scene/steersuite_placement.h"
+#include "tauwalk/core/number_text.h"
 
 namespace tauwalk::scene {
 namespace {

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "scene/footprint.h"
-#include "scene/number_text.h"
+#include "tauwalk/core/number_text.h"
 #include "tauwalk/scene/scene_loader.h"
 
 namespace tauwalk::scene {

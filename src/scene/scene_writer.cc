@@ -3,8 +3,8 @@
 #include <string>
 
 #include "scene/json_reader.h"
-#include "scene/number_text.h"
 #include "scene/scene_validation.h"
+#include "tauwalk/core/number_text.h"
 #include "tauwalk/scene/scene_loader.h"
 
 namespace tauwalk::scene {

@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "scene/file_text.h"
-#include "scene/number_text.h"
 #include "scene/scene_validation.h"
 #include "scene/steersuite_placement.h"
+#include "tauwalk/core/number_text.h"
 #include "tauwalk/scene/scene_loader.h"
 
 namespace tauwalk::scene {

@@ -4,18 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "tauwalk/core/range_check.h"
+
 namespace tauwalk::sim {
-namespace {
-
-struct RangeCheck {
-  const char* path;
-  double value;
-  double lo;
-  double hi;
-  bool lo_open;
-};
-
-}  // namespace
 
 Status ValidateConfig(const SimConfig& c) {
   const RangeCheck checks[] = {
@@ -70,15 +61,7 @@ Status ValidateConfig(const SimConfig& c) {
                                std::to_string(kShortestHistorySteps) + ", 100000], got " +
                                std::to_string(c.history_steps)});
   }
-  for (const RangeCheck& r : checks) {
-    const bool above_lo = r.lo_open ? r.value > r.lo : r.value >= r.lo;
-    if (!std::isfinite(r.value) || !above_lo || r.value > r.hi) {
-      errors.push_back(Error{ErrorCode::kInvalidValue, "", r.path,
-                             std::string("expected a value in ") + (r.lo_open ? "(" : "[") +
-                                 std::to_string(r.lo) + ", " + std::to_string(r.hi) + "], got " +
-                                 std::to_string(r.value)});
-    }
-  }
+  CheckRanges(checks, RangeText::kFixed, errors);
   return errors;
 }
 

@@ -1,4 +1,6 @@
-tauwalk_test(core_test SOURCES result_test.cc vec_test.cc fixed_text_test.cc DEPENDS tauwalk::core)
+tauwalk_test(core_test
+  SOURCES result_test.cc vec_test.cc fixed_text_test.cc number_text_test.cc range_check_test.cc
+  DEPENDS tauwalk::core)
 
 # Every public header compiles on its own: one translation unit per header, built into a library
 # that is part of the test build.
