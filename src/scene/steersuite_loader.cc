@@ -43,14 +43,16 @@ constexpr int kMaxTries = 10000;
 
 // ---- The case as read --------------------------------------------------------------------------
 
-struct Bounds {
+// An axis-aligned box as SteerSuite writes one (`xmin xmax ymin ymax zmin zmax`): a box obstacle,
+// the world's bounds, or a region agents, obstacles or targets are drawn in. [m] [world]
+struct AxisAlignedBox {
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
 };
 
 // A region given with a min above its max (office-complex.xml: zmin -40, zmax -50) means the
 // interval between the two, as a uniform draw between them gives. Regions only: a box <obstacle>
 // with its bounds the wrong way round is an error.
-Bounds Ordered(Bounds b) {
+AxisAlignedBox Ordered(AxisAlignedBox b) {
   if (b.xmin > b.xmax) std::swap(b.xmin, b.xmax);
   if (b.ymin > b.ymax) std::swap(b.ymin, b.ymax);
   if (b.zmin > b.zmax) std::swap(b.zmin, b.zmax);
@@ -65,9 +67,9 @@ struct Triple {
 
 struct GoalSpec {
   const XMLElement* element = nullptr;
-  std::optional<Vec2> target;    // unset: a random target
-  std::optional<Bounds> region;  // seekAxisAlignedBoxRegion: where random targets are drawn
-  double desired_speed = 0.0;    // [m/s] > 0
+  std::optional<Vec2> target;            // unset: a random target
+  std::optional<AxisAlignedBox> region;  // seekAxisAlignedBoxRegion: where random targets are drawn
+  double desired_speed = 0.0;            // [m/s] > 0
 };
 
 // An <agent> (count 1) or an <agentRegion> (count numAgents).
@@ -75,8 +77,8 @@ struct AgentSpec {
   const XMLElement* element = nullptr;
   std::uint64_t stream = 0;  // ordinal of the element among the root's children
   std::size_t count = 1;
-  std::optional<Bounds> region;  // agentRegion only
-  std::optional<Vec2> position;  // <agent> with a fixed position
+  std::optional<AxisAlignedBox> region;  // agentRegion only
+  std::optional<Vec2> position;          // <agent> with a fixed position
   bool random_direction = false;
   Vec2 direction = Vec2::Zero();  // [x, z]; zero: no facing given
   double radius = 0.5;            // SteerSuite's disc radius, for placement only [m] > 0
@@ -86,7 +88,7 @@ struct AgentSpec {
 struct ObstacleRegionSpec {
   std::uint64_t stream = 0;
   std::size_t count = 0;
-  Bounds region;
+  AxisAlignedBox region;
   double size = 0;    // side of each square [m]
   double height = 0;  // [m]
 };
@@ -100,7 +102,7 @@ struct ObstacleItem {
 
 struct CaseSpec {
   std::string name;
-  Bounds world;
+  AxisAlignedBox world;
   const XMLElement* world_element = nullptr;
   std::vector<ObstacleItem> obstacles;
   std::vector<AgentSpec> agents;
@@ -414,7 +416,7 @@ class CaseReader {
   }
 
   // xmin xmax ymin ymax zmin zmax, every one required.
-  std::optional<Bounds> ReadBounds(const XMLElement* element) {
+  std::optional<AxisAlignedBox> ReadBounds(const XMLElement* element) {
     if (element == nullptr) return std::nullopt;
     static constexpr std::array<std::string_view, 6> kKeys{"xmin", "xmax", "ymin",
                                                            "ymax", "zmin", "zmax"};
@@ -426,7 +428,7 @@ class CaseReader {
     for (const std::optional<double>& value : values) {
       if (!value.has_value()) return std::nullopt;
     }
-    return Bounds{*values[0], *values[1], *values[2], *values[3], *values[4], *values[5]};
+    return AxisAlignedBox{*values[0], *values[1], *values[2], *values[3], *values[4], *values[5]};
   }
 
   void ReadHeader(const XMLElement* header, CaseSpec* spec) {
@@ -439,7 +441,8 @@ class CaseReader {
     // worldBounds matter only to random positions and targets, which check them then: some
     // generated cases carry impossible bounds (xmin -100, xmax -200) and no random element.
     spec->world_element = Require(fields, header, "worldBounds", "xmin xmax ymin ymax zmin zmax");
-    if (const std::optional<Bounds> world = ReadBounds(spec->world_element)) spec->world = *world;
+    if (const std::optional<AxisAlignedBox> world = ReadBounds(spec->world_element))
+      spec->world = *world;
   }
 
   // A top above the ground, or the reason there is none. SteerSuite's collision tests ignore
@@ -456,7 +459,7 @@ class CaseReader {
   }
 
   void ReadBoxObstacle(const XMLElement* e, CaseSpec* spec) {
-    const std::optional<Bounds> b = ReadBounds(e);
+    const std::optional<AxisAlignedBox> b = ReadBounds(e);
     if (!b.has_value()) return;
     bool ok = true;
     if (!(b->xmin < b->xmax) || !(b->zmin < b->zmax)) {
@@ -548,7 +551,7 @@ class CaseReader {
     const std::optional<std::size_t> count = Count(Require(fields, e, "numObstacles", "a count"));
     const XMLElement* bounds_element =
         Require(fields, e, "regionBounds", "xmin xmax ymin ymax zmin zmax");
-    std::optional<Bounds> region = ReadBounds(bounds_element);
+    std::optional<AxisAlignedBox> region = ReadBounds(bounds_element);
     if (region.has_value()) region = Ordered(*region);
     const std::optional<double> size =
         Positive(Require(fields, e, "obstacleSize", "the side of each square [m]"), "a side");
@@ -583,7 +586,7 @@ class CaseReader {
       const std::optional<std::size_t> count = Count(Require(fields, e, "numAgents", "a count"));
       const XMLElement* bounds_element =
           Require(fields, e, "regionBounds", "xmin xmax ymin ymax zmin zmax");
-      const std::optional<Bounds> region = ReadBounds(bounds_element);
+      const std::optional<AxisAlignedBox> region = ReadBounds(bounds_element);
       ok = count.has_value() && region.has_value();
       if (ok) {
         agent.count = *count;
@@ -714,7 +717,7 @@ class CaseReader {
     if (!random) {
       goal.target = Vec2(location->x, location->z);
       if (goal.region.has_value()) {
-        const Bounds& r = *goal.region;
+        const AxisAlignedBox& r = *goal.region;
         if (goal.target->x() < r.xmin || goal.target->x() > r.xmax || goal.target->y() < r.zmin ||
             goal.target->y() > r.zmax) {
           Report(ErrorCode::kInvalidValue, location_element,
@@ -850,7 +853,7 @@ class CaseBuilder {
   }
 
   bool WorldUsable(const XMLElement* needed_by) {
-    const Bounds& w = spec_.world;
+    const AxisAlignedBox& w = spec_.world;
     if (w.xmin < w.xmax && w.zmin < w.zmax) return true;
     Report(ErrorCode::kInvalidValue, needed_by,
            "a random position needs <worldBounds> with xmin < xmax and zmin < zmax (at line " +
@@ -868,7 +871,7 @@ class CaseBuilder {
 
   // A random point of `bounds` where the disc of `radius` touches no obstacle (and, when
   // `avoid_agents`, no agent): `what` names it in the error when the tries run out.
-  std::optional<Vec2> RandomPoint(steersuite::SplitMix64& random, const Bounds& bounds,
+  std::optional<Vec2> RandomPoint(steersuite::SplitMix64& random, const AxisAlignedBox& bounds,
                                   double radius, bool avoid_agents, const SceneDesc& scene,
                                   const XMLElement* at, const std::string& what) {
     for (int attempt = 0; attempt < kMaxTries; ++attempt) {
