@@ -25,8 +25,8 @@ struct Map {
 
 const Map& Brc100d() {
   static const Map map = [] {
-    Result<scene::SceneDesc> loaded = scene::LoadSteerSuiteFile(
-        TAUWALK_SHARED_DIR "/scenarios/steersuite/dragon_age/brc100d-1Agent.xml");
+    Result<scene::SceneDesc> loaded =
+        scene::LoadSteerSuiteFile(TAUWALK_STEERSUITE_DIR "/dragon_age/brc100d-1Agent.xml");
     if (!loaded.ok() || loaded->actors.empty()) std::abort();
     std::vector<Vec2> points = {loaded->actors[0].start, loaded->actors[0].goal};
     return Map{world::World(loaded.value()), points};

@@ -24,6 +24,27 @@ function(tauwalk_module name)
   tauwalk_warnings(tauwalk_${name})
 endfunction()
 
+# What tests and benchmarks read from outside the tree (README.md, "Tests that need files from
+# outside the tree"). Each is taken, when configuring, from the environment variable of its name,
+# else kept from the cache, else the default beside the project; the tests read the variable again
+# when they run (tests/support/external_data.h), so it can also be set for one ctest run.
+#   TAUWALK_SHARED_DIR      the project's shared folder (the reference checkers in tools/): ../shared
+#   TAUWALK_STEERSUITE_DIR  SteerSuite's test cases (scripts/get_steersuite_cases.sh DIR fetches
+#                           them): ${TAUWALK_SHARED_DIR}/scenarios/steersuite
+function(tauwalk_external_dir variable default description)
+  if(NOT "$ENV{${variable}}" STREQUAL "")
+    get_filename_component(dir "$ENV{${variable}}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+    set(${variable} "${dir}" CACHE PATH "${description}" FORCE)
+  elseif(NOT ${variable})
+    get_filename_component(dir "${default}" ABSOLUTE)
+    set(${variable} "${dir}" CACHE PATH "${description}" FORCE)
+  endif()
+endfunction()
+tauwalk_external_dir(TAUWALK_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared"
+                     "The project's shared folder: the reference checkers in tools/")
+tauwalk_external_dir(TAUWALK_STEERSUITE_DIR "${TAUWALK_SHARED_DIR}/scenarios/steersuite"
+                     "SteerSuite's test cases (scripts/get_steersuite_cases.sh DIR)")
+
 # tauwalk_test(NAME SOURCES a_test.cc DEPENDS tauwalk::x)
 function(tauwalk_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
@@ -33,7 +54,8 @@ function(tauwalk_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
       TAUWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      TAUWALK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+      TAUWALK_SHARED_DIR="${TAUWALK_SHARED_DIR}"
+      TAUWALK_STEERSUITE_DIR="${TAUWALK_STEERSUITE_DIR}")
   tauwalk_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -6,13 +6,19 @@
 #   scripts/steersuite_large.sh [TAUWALK] [CASE.xml ...]
 #
 # TAUWALK defaults to build/release/apps/tauwalk/tauwalk; the cases default to the list below, read
-# from ../shared/scenarios/steersuite beside the project. `tauwalk bench --steersuite DIR` times the
+# from $TAUWALK_STEERSUITE_DIR, else ../shared/scenarios/steersuite beside the project
+# (scripts/get_steersuite_cases.sh DIR fetches them). `tauwalk bench --steersuite DIR` times the
 # same cases (kSteerSuiteLargeCases in apps/tauwalk/commands.h: keep the two lists alike).
 set -euo pipefail
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 tauwalk="${1:-$root_dir/build/release/apps/tauwalk/tauwalk}"
 shift || true
-suite="$root_dir/../shared/scenarios/steersuite"
+suite="${TAUWALK_STEERSUITE_DIR:-$root_dir/../shared/scenarios/steersuite}"
+if [[ ! -d "$suite" ]]; then
+  echo "steersuite_large: no SteerSuite cases at $suite: get them with" \
+    "scripts/get_steersuite_cases.sh DIR and set TAUWALK_STEERSUITE_DIR=DIR" >&2
+  exit 2
+fi
 cases=("$@")
 if [ ${#cases[@]} -eq 0 ]; then
   cases=(hallway-one-way.xml hallway-two-way.xml bottleneck-evacuation-2.xml

@@ -13,3 +13,9 @@ if(TAUWALK_PYTHON3)
   add_test(NAME layers COMMAND "${TAUWALK_PYTHON3}" "${PROJECT_SOURCE_DIR}/tools/check_layers.py"
                                "${PROJECT_SOURCE_DIR}")
 endif()
+
+# scripts/get_steersuite_cases.sh --from, on a copy of the cases (skipped without them).
+add_test(NAME scripts.get_steersuite_cases
+         COMMAND bash "${PROJECT_SOURCE_DIR}/tests/scripts/get_steersuite_cases_test.sh"
+                 "${PROJECT_SOURCE_DIR}" "${TAUWALK_STEERSUITE_DIR}")
+set_tests_properties(scripts.get_steersuite_cases PROPERTIES SKIP_RETURN_CODE 77)

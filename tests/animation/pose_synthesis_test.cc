@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "support/external_data.h"
 #include "tauwalk/animation/skeleton.h"
 #include "tauwalk/io/bvh.h"
 #include "tauwalk/scene/builtin_scenes.h"
@@ -72,7 +73,8 @@ StanceCheck CheckStances(const Animated& a, const std::vector<std::vector<Vec3>>
   StanceCheck check;
   const double fps = a.clip.fps;
   for (const char* side : {"Left", "Right"}) {
-    const record::Foot foot = std::string(side) == "Left" ? record::Foot::kLeft : record::Foot::kRight;
+    const record::Foot foot =
+        std::string(side) == "Left" ? record::Foot::kLeft : record::Foot::kRight;
     const int ankle = a.skeleton.Find(std::string(side) + "Foot");
     const int ball = a.skeleton.Find(std::string(side) + "ToeBase");
     double rest = 1e9;
@@ -197,9 +199,8 @@ TEST(PoseSynthesisTest, TheHeadGlancesDownBeforeACrossing) {
 // The reference checker reads our BVH, runs its own forward kinematics, and measures skate,
 // contacts, crossings and penetrations.
 TEST(PoseSynthesisTest, ReferenceCheckerFindsNoSkateAndHumanCrossings) {
-  const std::filesystem::path tool =
-      std::filesystem::path(TAUWALK_SHARED_DIR) / "tools" / "bvhcheck.py";
-  if (!std::filesystem::exists(tool)) GTEST_SKIP() << "no reference checker at " << tool;
+  const std::filesystem::path tool = test_support::ReferenceChecker("bvhcheck.py");
+  if (!std::filesystem::exists(tool)) GTEST_SKIP() << test_support::NoReferenceChecker(tool);
   // The checker finds a swing over an obstacle from foot points inside its footprint, frame by
   // frame. At 60 fps a trail foot at full swing speed (~4.5 m/s) moves 7.5 cm a frame and can step
   // across the 3 cm hose between two frames unseen; 120 fps samples every foot point within it.

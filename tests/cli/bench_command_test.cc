@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/cli_runner.h"
+#include "support/external_data.h"
 
 namespace tauwalk::cli::testing {
 namespace {
@@ -229,8 +230,8 @@ TEST_F(BenchCommandTest, ASteerSuiteFolderThatIsNotThereIsBadInput) {
 }
 
 TEST_F(BenchCommandTest, SteerSuiteLargeCasesAreBenchedByName) {
-  const std::string suite = std::string(TAUWALK_SHARED_DIR) + "/scenarios/steersuite";
-  if (!std::filesystem::exists(suite)) GTEST_SKIP() << "no SteerSuite cases at " << suite;
+  const std::string suite = test_support::SteerSuiteDir().string();
+  if (!std::filesystem::exists(suite)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const CliResult result =
       Tauwalk({"bench", "--steersuite", suite, "--runs", "1", "--seconds", "0.1", "--no-detour"});
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/cli_runner.h"
+#include "support/external_data.h"
 
 namespace tauwalk::cli::testing {
 namespace {
@@ -128,9 +129,9 @@ TEST_F(RealismCommandTest, RunSummaryHasARealismLine) {
 // number rounding. Skipped where the checker or Python is not present.
 TEST_F(RealismCommandTest, AnimationFiguresAgreeWithBvhcheck) {
   namespace fs = std::filesystem;
-  const std::string tool = std::string(TAUWALK_SHARED_DIR) + "/tools/bvhcheck.py";
+  const std::string tool = test_support::ReferenceChecker("bvhcheck.py").string();
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  if (!fs::exists(tool)) GTEST_SKIP() << "no reference checker at " << tool;
+  if (!fs::exists(tool)) GTEST_SKIP() << test_support::NoReferenceChecker(tool);
   const CliResult check = Run(python, {tool, "out/walker.bvh", "out/scene.json"});
   ASSERT_EQ(check.exit_code, 0) << check.err;
   const nlohmann::json report = nlohmann::json::parse(check.out);

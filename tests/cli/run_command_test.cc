@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/cli_runner.h"
+#include "support/external_data.h"
 
 namespace tauwalk::cli::testing {
 namespace {
@@ -300,9 +301,9 @@ TEST_F(RunCommandTest, BadAnimateListIsBadInputNamingTheEntryAndWritesNothing) {
 // The reference checker (shared/tools/tracecheck.py) reads what the run wrote, and sees the same
 // footsteps. Skipped where the checkers or Python are not present.
 TEST_F(RunCommandTest, TracecheckReadsTheOutput) {
-  const std::string tool = std::string(TAUWALK_SHARED_DIR) + "/tools/tracecheck.py";
+  const std::string tool = test_support::ReferenceChecker("tracecheck.py").string();
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  if (!fs::exists(tool)) GTEST_SKIP() << "no reference checker at " << tool;
+  if (!fs::exists(tool)) GTEST_SKIP() << test_support::NoReferenceChecker(tool);
   ASSERT_EQ(Tauwalk({"run", "-q", "-o", "out"}).exit_code, 0);
   const CliResult check = Run(python, {tool, "out/trace.json", "out/scene.json"});
   ASSERT_EQ(check.exit_code, 0) << check.err;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/cli_runner.h"
+#include "support/external_data.h"
 
 namespace tauwalk::cli::testing {
 namespace {
@@ -14,9 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-fs::path SharedCase(const std::string& name) {
-  return fs::path(TAUWALK_SHARED_DIR) / "scenarios" / "steersuite" / name;
-}
+fs::path SharedCase(const std::string& name) { return test_support::SteerSuiteCase(name); }
 
 std::string OurCase(const std::string& name) {
   return std::string(TAUWALK_SOURCE_DIR) + "/scenes/steersuite/" + name;
@@ -26,7 +25,7 @@ using SteerSuiteCommandTest = CliTest;
 
 TEST_F(SteerSuiteCommandTest, ValidateAcceptsASharedCase) {
   const fs::path file = SharedCase("simple-obstacle-2.xml");
-  if (!fs::exists(file)) GTEST_SKIP() << "no shared cases at " << file.parent_path();
+  if (!fs::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const CliResult result = Tauwalk({"validate", file.string()});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.err, "");
@@ -35,7 +34,7 @@ TEST_F(SteerSuiteCommandTest, ValidateAcceptsASharedCase) {
 
 TEST_F(SteerSuiteCommandTest, ValidateNamesTheUnsupportedGoalAndItsLine) {
   const fs::path file = SharedCase("EXAMPLE.xml");
-  if (!fs::exists(file)) GTEST_SKIP() << "no shared cases at " << file.parent_path();
+  if (!fs::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const CliResult result = Tauwalk({"validate", file.string()});
   EXPECT_EQ(result.exit_code, 2);
   const auto errors = LinesStartingWith(result.err, "error: " + file.string() + ": line ");

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "support/external_data.h"
 #include "tauwalk/animation/clip.h"
 #include "tauwalk/animation/skeleton.h"
 #include "tauwalk/body/body.h"
@@ -464,8 +465,8 @@ TEST(BvhTest, ReadsOtherRotationOrders) {
 class BvhCheckTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    tool_ = fs::path(TAUWALK_SHARED_DIR) / "tools" / "bvhcheck.py";
-    if (!fs::exists(tool_)) GTEST_SKIP() << "no " << tool_;
+    tool_ = test_support::ReferenceChecker("bvhcheck.py");
+    if (!fs::exists(tool_)) GTEST_SKIP() << test_support::NoReferenceChecker(tool_);
     if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
     dir_ = fs::temp_directory_path() / ("tauwalk_bvh_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_);

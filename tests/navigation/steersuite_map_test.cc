@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "navigation/navigation_test_util.h"
+#include "support/external_data.h"
 #include "tauwalk/navigation/navmesh.h"
 #include "tauwalk/scene/steersuite_loader.h"
 
@@ -14,9 +15,8 @@ namespace tauwalk::navigation {
 namespace {
 
 TEST(SteerSuiteMap, Brc100dRouteCrossesTheMapClearOfEveryBox) {
-  const std::string file =
-      std::string(TAUWALK_SHARED_DIR) + "/scenarios/steersuite/dragon_age/brc100d-1Agent.xml";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no SteerSuite case at " << file;
+  const std::string file = test_support::SteerSuiteCase("dragon_age/brc100d-1Agent.xml").string();
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const Result<scene::SceneDesc> map = scene::LoadSteerSuiteFile(file);
   ASSERT_TRUE(map.ok()) << map.errors().front().ToString();
   ASSERT_EQ(map->obstacles.size(), 1948u);

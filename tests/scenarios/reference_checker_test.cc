@@ -9,6 +9,7 @@
 #include <string>
 
 #include "scenarios/scenario_runner.h"
+#include "support/external_data.h"
 #include "tauwalk/io/trace_json.h"
 #include "tauwalk/scene/builtin_scenes.h"
 #include "tauwalk/scene/scene_loader.h"
@@ -31,9 +32,8 @@ std::string RunCommand(const std::string& command) {
 class ReferenceCheckerTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ReferenceCheckerTest, AgreesWithTracecheck) {
-  const std::filesystem::path tool =
-      std::filesystem::path(TAUWALK_SHARED_DIR) / "tools" / "tracecheck.py";
-  if (!std::filesystem::exists(tool)) GTEST_SKIP() << "no reference checker at " << tool;
+  const std::filesystem::path tool = test_support::ReferenceChecker("tracecheck.py");
+  if (!std::filesystem::exists(tool)) GTEST_SKIP() << test_support::NoReferenceChecker(tool);
   const ScenarioRun r =
       GetParam() == "street" ? RunScene(scene::StreetScene()) : RunSceneFile(GetParam());
   const std::filesystem::path dir =

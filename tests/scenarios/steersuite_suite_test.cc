@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/external_data.h"
 #include "tauwalk/eval/steerbench.h"
 #include "tauwalk/scene/steersuite_loader.h"
 #include "tauwalk/sim/simulation.h"
@@ -18,8 +19,7 @@
 namespace tauwalk::testing {
 namespace {
 
-const std::filesystem::path kSuite =
-    std::filesystem::path(TAUWALK_SHARED_DIR) / "scenarios" / "steersuite";
+const std::filesystem::path kSuite = test_support::SteerSuiteDir();
 
 // Everything wrong with one case's run, in words; empty when every actor arrived untouched.
 std::vector<std::string> RunCase(const char* name) {
@@ -73,7 +73,8 @@ std::string CaseName(const ::testing::TestParamInfo<const char*>& param) {
 class SteerSuiteCaseTest : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kSuite / GetParam())) GTEST_SKIP() << "no SteerSuite case";
+    if (!std::filesystem::exists(kSuite / GetParam()))
+      GTEST_SKIP() << test_support::NoSteerSuiteCases();
   }
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "scenarios/scenario_runner.h"
+#include "support/external_data.h"
 #include "support/obstacles.h"
 #include "tauwalk/scene/steersuite_loader.h"
 
@@ -105,9 +106,8 @@ TEST(WalkersTest, AloneTheWalkIsUnchangedByOthersFarAway) {
 // lifts only after it has landed. SteerSuite's double-squeeze makes walkers stop for each other
 // (SocialConfig::reaction_s).
 TEST(WalkersTest, StoppingAndSettingOffKeepsTheFeetInOrder) {
-  const std::string file =
-      std::string(TAUWALK_SHARED_DIR) + "/scenarios/steersuite/double-squeeze.xml";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no SteerSuite case at " << file;
+  const std::string file = test_support::SteerSuiteCase("double-squeeze.xml").string();
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const ScenarioRun r = RunScene(scene::LoadSteerSuiteFile(file).value());
   int waits = 0;
   for (const record::ActorRecord& a : r.run.actors) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "scene/scene_test_util.h"
+#include "support/external_data.h"
 #include "tauwalk/scene/scene_loader.h"
 
 namespace tauwalk::scene {
@@ -626,7 +627,7 @@ TEST(SteerSuiteFiles, LowVariantsHaveObstaclesToStepOver) {
 
 // --- Every public case --------------------------------------------------------------------------
 
-fs::path SharedCases() { return fs::path(TAUWALK_SHARED_DIR) / "scenarios" / "steersuite"; }
+fs::path SharedCases() { return test_support::SteerSuiteDir(); }
 
 // INDEX.txt: "file | agents | obstacles(...) | ...", the counts SteerSuite's cases declare.
 std::map<std::string, std::pair<std::size_t, std::size_t>> ReadIndex() {
@@ -667,7 +668,7 @@ const std::map<std::string, Refusal> kRefused = {
 };
 
 TEST(SteerSuiteSharedCases, EachLoadsOrIsRefusedByName) {
-  if (!fs::is_directory(SharedCases())) GTEST_SKIP() << "no shared cases at " << SharedCases();
+  if (!fs::is_directory(SharedCases())) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const auto index = ReadIndex();
   std::size_t loaded = 0, refused = 0;
   for (const fs::directory_entry& entry : fs::recursive_directory_iterator(SharedCases())) {
@@ -704,7 +705,7 @@ TEST(SteerSuiteSharedCases, EachLoadsOrIsRefusedByName) {
 
 TEST(SteerSuiteSharedCases, ExampleNamesEachUnsupportedGoal) {
   const fs::path file = SharedCases() / "EXAMPLE.xml";
-  if (!fs::exists(file)) GTEST_SKIP() << "no shared cases at " << SharedCases();
+  if (!fs::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const Result<SceneDesc> scene = LoadSteerSuiteFile(file.string());
   ASSERT_FALSE(scene.ok());
   std::vector<std::string> places;
@@ -717,7 +718,7 @@ TEST(SteerSuiteSharedCases, ExampleNamesEachUnsupportedGoal) {
 TEST(SteerSuiteSharedCases, SmallCasesAllLoadButTheEmitters) {
   // The cases of up to 20 agents (what one scene of walkers is for): all load, but the two whose
   // agents come from an <agentEmitter>.
-  if (!fs::is_directory(SharedCases())) GTEST_SKIP() << "no shared cases at " << SharedCases();
+  if (!fs::is_directory(SharedCases())) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   std::size_t small = 0;
   std::set<std::string> failed;
   for (const auto& [name, counts] : ReadIndex()) {
@@ -731,7 +732,7 @@ TEST(SteerSuiteSharedCases, SmallCasesAllLoadButTheEmitters) {
 
 TEST(SteerSuiteSharedCases, DragonAgeMapKeepsItsBoxes) {
   const fs::path file = SharedCases() / "dragon_age" / "brc100d-1Agent.xml";
-  if (!fs::exists(file)) GTEST_SKIP() << "no shared cases at " << SharedCases();
+  if (!fs::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const Result<SceneDesc> scene = LoadSteerSuiteFile(file.string());
   ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
   ASSERT_EQ(scene->obstacles.size(), 1948u);
