@@ -1,5 +1,8 @@
-// Typed ids: an ObstacleId cannot be passed where an ActorId is expected. An id is an index into
-// the owning container (World, Simulation); default-constructed ids are invalid.
+// Typed ids: an ObstacleId cannot be passed where an ActorId is expected. An id is an index in scene
+// order: an ObstacleId indexes SceneDesc::obstacles and world::World::obstacles(), an ActorId
+// SceneDesc::actors, the actors of a sim::Crowd (the index Crowd::state and Crowd::record take) and
+// record::RunRecord::actors (ActorRecord::id).
+// Default-constructed ids are invalid.
 #pragma once
 
 #include <cstdint>
