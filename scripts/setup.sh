@@ -7,6 +7,26 @@ set -euo pipefail
 
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
+# What each package is for: the library and CLI need the first group; the rest is what the tests
+# use (tried on a bare Debian bookworm, debootstrap --variant=minbase, as root; README, "Tests").
+#   build-essential cmake pkg-config  the build (pkg-config finds cpp-httplib)
+#   lib*-dev, nlohmann-json3-dev      the libraries of DESIGN.md, from Debian
+#   googletest libgtest-dev libgmock-dev libbenchmark-dev  every GoogleTest suite; bench/
+#   python3                           tools/check_layers.py (ctest `layers`); the reference checkers
+#                                     (ReferenceCheckerTest, BvhCheckTest, ...TracecheckReadsTheOutput,
+#                                     ...AnimationFiguresAgreeWithBvhcheck, PoseSynthesisTest...), which
+#                                     import only Python's standard library
+#   blender                           BlenderBvhTest.*, BlenderGltfTest.* (tests/consumers)
+#   python3-numpy                     BlenderGltfTest.ImportsEveryActorAsAnAnimatedArmatureWithItsBody:
+#                                     Blender's glTF importer imports numpy; blender only recommends it
+#   chromium                          browser.report, browser.viewer (driven by playwright-core)
+#   nodejs npm                        GltfValidatorTest.* (Khronos glTF-Validator), the browser tests,
+#                                     and `npm ci` below; Debian's Node.js 18 is enough (playwright-core
+#                                     is pinned to 1.61.1, the last that runs on 18)
+#   curl ca-certificates              scripts/get_steersuite_cases.sh, fetching SteerSuite's cases
+#                                     (the SteerSuite tests; README, "Tests that need files ...")
+# Not installed: a de_DE or fr_FR locale (BvhTest.NumbersIgnoreTheLocale skips without one), git
+# (the tests need none; a clone has it already).
 packages=(
   build-essential cmake
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtinygltf-dev
@@ -20,6 +40,8 @@ packages=(
   blender python3-numpy
   # The browser the report and viewer tests drive headless (tests/browser, through playwright-core).
   chromium
+  # scripts/get_steersuite_cases.sh fetches SteerSuite's cases over https.
+  curl ca-certificates
 )
 
 missing=()
