@@ -222,7 +222,7 @@ class Checker:
         for v in self.violations:
             print(v)
         if self.violations:
-            print(f'check_layers: {len(self.violations)} include(s) against the layers '
+            print(f'check_layers: {len(self.violations)} violation(s) of the layers '
                   f'(modules in order: {" ".join(self.order)})')
             return 1
         print(f'check_layers: ok ({len(self.order)} modules, in order: {" ".join(self.order)})')
