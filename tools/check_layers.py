@@ -138,7 +138,10 @@ class Checker:
                     for line, _, name in includes(path):
                         parts = name.split('/')
                         if parts[0] == 'tauwalk' and len(parts) > 2:
-                            if parts[1] in self.order and parts[1] not in allowed:
+                            if parts[1] not in self.order:
+                                self.report(path, line, f'{m} includes "{name}", which is no '
+                                                        f'module\'s public header')
+                            elif parts[1] not in allowed:
                                 self.report(path, line,
                                             f'{m} includes {parts[1]}, which it does not declare')
                         elif len(parts) > 1 and parts[0] in self.order and parts[0] != m:
