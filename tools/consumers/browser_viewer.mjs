@@ -130,7 +130,12 @@ try {
   await page.click('#play');
   const played = await page.evaluate(() => window.tauwalk.time()) - 1;
   check(played > 0.6, `play at 2× ran the clock ${played.toFixed(2)} s in about 0.6 s`);
-  await page.locator('#scrub').fill(String(0.75 * duration));
+  // As a drag of the bar does: a new value, then an input event (playwright-core's fill refuses a
+  // value the range's step rounds).
+  await page.locator('#scrub').evaluate((bar, value) => {
+    bar.value = value;
+    bar.dispatchEvent(new Event('input', { bubbles: true }));
+  }, String(0.75 * duration));
   const scrubbed = await page.evaluate(() => window.tauwalk.time());
   check(Math.abs(scrubbed - 0.75 * duration) < 0.05, `the scrub bar moved the clock to ${scrubbed.toFixed(2)} s`);
 
