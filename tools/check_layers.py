@@ -13,7 +13,8 @@ src/<m>/CMakeLists.txt. Rules:
 - a test source in tests/<d>/ includes the public headers of the modules its test target links
   (tauwalk_test(... DEPENDS ...) in tests/<d>/CMakeLists.txt, with what those declare publicly),
   and otherwise only test helpers under tests/ (and, for the CLI tests, the CLI's own headers);
-- apps/ and bench/ include public headers (tauwalk/...) and their own files alone.
+- apps/ and bench/ include public headers (tauwalk/...), their own files and the bench library's
+  headers (bench/support/...) alone.
 
 Prints one line per violation, `file:line: <who> includes <x>, which it does not declare` (or what
 else is wrong), and exits 1 when there is any. Python 3 alone, no packages.
@@ -212,7 +213,11 @@ class Checker:
                 if bracket == '<':
                     continue
                 own = os.path.join(os.path.dirname(path), name)
-                if not os.path.exists(own):
+                # The bench library (bench/support, tauwalk::bench_support), which the CLI's
+                # `tauwalk bench` links, is included by its path from the root.
+                bench_library = name.startswith('bench/support/') and os.path.exists(
+                    os.path.join(self.root, name))
+                if not os.path.exists(own) and not bench_library:
                     self.report(path, line, f'{top} includes "{name}", which is neither a public '
                                             f'header (tauwalk/...) nor its own')
 

@@ -8,7 +8,7 @@
 
 #include "cli/cli_runner.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 namespace fs = std::filesystem;
@@ -73,4 +73,4 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BadSceneTest,
                          ParamName);
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -9,7 +9,7 @@
 #include "cli/cli_runner.h"
 #include "support/external_data.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 namespace fs = std::filesystem;
@@ -255,4 +255,4 @@ TEST_F(BenchCommandTest, ASceneFileIsBenchedToo) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

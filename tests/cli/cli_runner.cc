@@ -8,7 +8,7 @@
 
 #include "support/shell.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 
 namespace fs = std::filesystem;
 using test_support::ShellQuote;
@@ -59,4 +59,4 @@ CliResult CliTest::Run(const std::string& program, const std::vector<std::string
   return result;
 }
 
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -12,7 +12,7 @@
 
 #include "support/files.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 
 struct CliResult {
   int exit_code = -1;
@@ -45,4 +45,4 @@ class CliTest : public ::testing::Test {
   std::filesystem::path capture_;
 };
 
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -11,7 +11,7 @@
 #include "cli/cli_runner.h"
 #include "support/external_data.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 // Every row the table promises, as printed in its first column.
@@ -181,4 +181,4 @@ TEST_F(RealismCommandTest, MissingFolderArgumentIsUsageError) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -11,7 +11,7 @@
 #include "cli/cli_runner.h"
 #include "support/external_data.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 namespace fs = std::filesystem;
@@ -318,4 +318,4 @@ TEST_F(RunCommandTest, TracecheckReadsTheOutput) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -5,7 +5,7 @@
 
 #include "cli/cli_runner.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 using SceneCommandTest = CliTest;
@@ -45,4 +45,4 @@ TEST_F(SceneCommandTest, UnknownNameIsUsageError) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

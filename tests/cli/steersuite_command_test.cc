@@ -9,7 +9,7 @@
 #include "cli/cli_runner.h"
 #include "support/external_data.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 namespace fs = std::filesystem;
@@ -82,4 +82,4 @@ TEST_F(SteerSuiteCommandTest, RunStepsOverTheLowObstacles) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -4,7 +4,7 @@
 
 #include "cli/cli_runner.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 using UsageTest = CliTest;
@@ -37,4 +37,4 @@ TEST_F(UsageTest, UnknownCommandOrOptionIsUsageError) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

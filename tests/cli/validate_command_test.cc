@@ -4,7 +4,7 @@
 
 #include "cli/cli_runner.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 constexpr const char* kGoodScene = R"({
@@ -80,4 +80,4 @@ TEST_F(ValidateCommandTest, MissingFileIsBadInput) {
 TEST_F(ValidateCommandTest, NoFileIsUsageError) { EXPECT_EQ(Tauwalk({"validate"}).exit_code, 2); }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -4,7 +4,7 @@
 
 #include "cli/cli_runner.h"
 
-namespace tauwalk::cli::testing {
+namespace tauwalk::test_support {
 namespace {
 
 // The server itself, and the page in a real browser, are tested by tests/consumers' browser tests;
@@ -39,4 +39,4 @@ TEST_F(ViewCommandTest, APortOutOfRangeIsAUsageError) {
 }
 
 }  // namespace
-}  // namespace tauwalk::cli::testing
+}  // namespace tauwalk::test_support

@@ -15,8 +15,8 @@ namespace tauwalk {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_consumers::RunCommand;
-using testing_consumers::ScratchDir;
+using test_support::RunCommand;
+using test_support::ScratchDir;
 
 const fs::path kConsumersDir = TAUWALK_CONSUMERS_DIR;
 const std::string kBlender = TAUWALK_BLENDER_EXECUTABLE;
@@ -30,10 +30,10 @@ class BlenderBvhTest : public ::testing::Test {
   }
 
   // Imports `bvh` in a headless Blender, expecting `bones` bones and `frames` frames.
-  testing_consumers::CommandResult Import(const std::string& name, const std::string& bvh,
+  test_support::CommandResult Import(const std::string& name, const std::string& bvh,
                                           std::size_t bones, std::size_t frames) {
     const fs::path file = scratch_.path() / (name + ".bvh");
-    EXPECT_TRUE(testing_consumers::WriteFile(file, bvh));
+    EXPECT_TRUE(test_support::WriteFile(file, bvh));
     return RunCommand({kBlender, "--background", "--factory-startup", "--python-exit-code", "1",
                        "--python", (kConsumersDir / "blender_import_bvh.py").string(), "--",
                        file.string(), std::to_string(bones), std::to_string(frames)});
@@ -43,7 +43,7 @@ class BlenderBvhTest : public ::testing::Test {
 };
 
 TEST_F(BlenderBvhTest, ImportsEveryJointAsABoneAndEveryFrame) {
-  const io::GltfActor actor = testing_fixtures::HandBuiltActor("walker", 40, 30.0, {0, 0});
+  const io::GltfActor actor = test_support::HandBuiltActor("walker", 40, 30.0, {0, 0});
   const auto result = Import("walker", io::BvhToText(actor.skeleton, actor.clip),
                              actor.skeleton.joints.size(), actor.clip.frames.size());
   EXPECT_EQ(result.exit_code, 0) << result.output;
@@ -54,7 +54,7 @@ TEST_F(BlenderBvhTest, ImportsTheFullSkeletonFromTheBody) {
   auto body = body::MakeBody(1.75, 1.35);
   ASSERT_TRUE(body.ok());
   const animation::Skeleton skeleton = animation::MakeSkeleton(body.value());
-  const animation::Clip clip = testing_fixtures::HandBuiltClip(skeleton, 30, 60.0, {1, 1});
+  const animation::Clip clip = test_support::HandBuiltClip(skeleton, 30, 60.0, {1, 1});
   const auto result =
       Import("full", io::BvhToText(skeleton, clip), skeleton.joints.size(), clip.frames.size());
   EXPECT_EQ(result.exit_code, 0) << result.output;
@@ -63,7 +63,7 @@ TEST_F(BlenderBvhTest, ImportsTheFullSkeletonFromTheBody) {
 // The harness itself: a wrong expectation must fail (Blender exits 0 on a failed script unless told
 // otherwise), or the test above would prove nothing.
 TEST_F(BlenderBvhTest, FailsWhenTheBoneCountDiffers) {
-  const io::GltfActor actor = testing_fixtures::HandBuiltActor("walker", 10, 30.0, {0, 0});
+  const io::GltfActor actor = test_support::HandBuiltActor("walker", 10, 30.0, {0, 0});
   const auto result = Import("wrong", io::BvhToText(actor.skeleton, actor.clip),
                              actor.skeleton.joints.size() + 1, actor.clip.frames.size());
   EXPECT_NE(result.exit_code, 0) << result.output;

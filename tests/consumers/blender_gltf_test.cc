@@ -17,8 +17,8 @@ namespace tauwalk {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_consumers::RunCommand;
-using testing_consumers::ScratchDir;
+using test_support::RunCommand;
+using test_support::ScratchDir;
 
 const fs::path kConsumersDir = TAUWALK_CONSUMERS_DIR;
 const std::string kBlender = TAUWALK_BLENDER_EXECUTABLE;
@@ -35,13 +35,13 @@ TEST(BlenderGltfTest, ImportsEveryActorAsAnAnimatedArmatureWithItsBody) {
   // scripts/setup.sh installs it; a skip here means it has not been run on this machine.
   if (kBlender.empty()) GTEST_SKIP() << "blender not found when configuring: run scripts/setup.sh";
   const std::vector<io::GltfActor> actors = {
-      testing_fixtures::HandBuiltActor("walker", 40, 30.0, {0, 0}),
-      testing_fixtures::HandBuiltActor("jogger", 25, 50.0, {2, -3})};
-  auto bytes = io::WriteGlb(world::World(testing_fixtures::KerbsideScene()), actors);
+      test_support::HandBuiltActor("walker", 40, 30.0, {0, 0}),
+      test_support::HandBuiltActor("jogger", 25, 50.0, {2, -3})};
+  auto bytes = io::WriteGlb(world::World(test_support::KerbsideScene()), actors);
   ASSERT_TRUE(bytes.ok()) << bytes.errors()[0].ToString();
   const ScratchDir scratch("blender_gltf");
   const fs::path file = scratch.path() / "kerbside.glb";
-  ASSERT_TRUE(testing_consumers::WriteFile(file, std::string(bytes->begin(), bytes->end())));
+  ASSERT_TRUE(test_support::WriteFile(file, std::string(bytes->begin(), bytes->end())));
   const auto result =
       RunCommand({kBlender, "--background", "--factory-startup", "--python-exit-code", "1",
                   "--python", (kConsumersDir / "blender_import_glb.py").string(), "--",

@@ -2,7 +2,7 @@
 
 #include <unistd.h>
 
-namespace tauwalk::testing_consumers {
+namespace tauwalk::test_support {
 
 ScratchDir::ScratchDir(const std::string& name) {
   path_ = std::filesystem::temp_directory_path() /
@@ -16,4 +16,4 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ignored);
 }
 
-}  // namespace tauwalk::testing_consumers
+}  // namespace tauwalk::test_support

@@ -9,7 +9,7 @@
 #include "support/files.h"
 #include "support/shell.h"
 
-namespace tauwalk::testing_consumers {
+namespace tauwalk::test_support {
 
 using test_support::CommandResult;
 using test_support::RunCommand;
@@ -29,4 +29,4 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-}  // namespace tauwalk::testing_consumers
+}  // namespace tauwalk::test_support

@@ -14,7 +14,7 @@
 #include "tauwalk/scene/scene_desc.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::testing_fixtures {
+namespace tauwalk::test_support {
 
 // DESIGN.md's kerbside scene plus a crate (a middle-height yawed box).
 inline scene::SceneDesc KerbsideScene() {
@@ -108,4 +108,4 @@ inline io::GltfActor HandBuiltActor(const std::string& name, int frames = 40, do
   return actor;
 }
 
-}  // namespace tauwalk::testing_fixtures
+}  // namespace tauwalk::test_support

@@ -17,8 +17,8 @@ namespace tauwalk {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_consumers::RunCommand;
-using testing_consumers::ScratchDir;
+using test_support::RunCommand;
+using test_support::ScratchDir;
 
 const fs::path kConsumersDir = TAUWALK_CONSUMERS_DIR;
 const std::string kNode = TAUWALK_NODE_EXECUTABLE;
@@ -34,10 +34,10 @@ class GltfValidatorTest : public ::testing::Test {
   }
 
   // Writes `bytes` and validates them; returns the validator's exit code and output.
-  testing_consumers::CommandResult Validate(const std::string& name,
+  test_support::CommandResult Validate(const std::string& name,
                                             const std::vector<std::uint8_t>& bytes) {
     const fs::path file = scratch_.path() / (name + ".glb");
-    EXPECT_TRUE(testing_consumers::WriteFile(file, std::string(bytes.begin(), bytes.end())));
+    EXPECT_TRUE(test_support::WriteFile(file, std::string(bytes.begin(), bytes.end())));
     return RunCommand({kNode, (kConsumersDir / "validate_gltf.mjs").string(), file.string()});
   }
 
@@ -45,10 +45,10 @@ class GltfValidatorTest : public ::testing::Test {
 };
 
 TEST_F(GltfValidatorTest, KerbsideWithTwoWalkersHasNoErrors) {
-  const world::World world(testing_fixtures::KerbsideScene());
+  const world::World world(test_support::KerbsideScene());
   const std::vector<io::GltfActor> actors = {
-      testing_fixtures::HandBuiltActor("walker", 40, 30.0, {0, 0}),
-      testing_fixtures::HandBuiltActor("jogger", 25, 50.0, {2, -3})};
+      test_support::HandBuiltActor("walker", 40, 30.0, {0, 0}),
+      test_support::HandBuiltActor("jogger", 25, 50.0, {2, -3})};
   auto bytes = io::WriteGlb(world, actors);
   ASSERT_TRUE(bytes.ok()) << bytes.errors()[0].ToString();
   const auto result = Validate("kerbside", bytes.value());
@@ -63,8 +63,8 @@ TEST_F(GltfValidatorTest, FullSkeletonFromTheBodyHasNoErrors) {
   io::GltfActor actor;
   actor.name = "walker";
   actor.skeleton = animation::MakeSkeleton(body.value());
-  actor.clip = testing_fixtures::HandBuiltClip(actor.skeleton, 30, 60.0, {1, 1});
-  auto bytes = io::WriteGlb(world::World(testing_fixtures::KerbsideScene()), {&actor, 1});
+  actor.clip = test_support::HandBuiltClip(actor.skeleton, 30, 60.0, {1, 1});
+  auto bytes = io::WriteGlb(world::World(test_support::KerbsideScene()), {&actor, 1});
   ASSERT_TRUE(bytes.ok()) << bytes.errors()[0].ToString();
   const auto result = Validate("full_skeleton", bytes.value());
   EXPECT_EQ(result.exit_code, 0) << result.output;
@@ -79,7 +79,7 @@ TEST_F(GltfValidatorTest, EmptySceneHasNoErrors) {
 
 // The harness itself: a damaged file must fail, or the tests above would prove nothing.
 TEST_F(GltfValidatorTest, ReportsErrorsInADamagedFile) {
-  auto bytes = io::WriteGlb(world::World(testing_fixtures::KerbsideScene()), {});
+  auto bytes = io::WriteGlb(world::World(test_support::KerbsideScene()), {});
   ASSERT_TRUE(bytes.ok());
   std::vector<std::uint8_t> damaged = bytes.value();
   damaged.resize(damaged.size() - 16);  // cuts into the BIN chunk

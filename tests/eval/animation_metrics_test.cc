@@ -17,10 +17,10 @@ using animation::Clip;
 using animation::Pose;
 using animation::Quat;
 using animation::Skeleton;
-using testing::AdultBody;
-using testing::MakeActor;
-using testing::MakeWorld;
-using testing::Swing;
+using test_support::AdultBody;
+using test_support::MakeActor;
+using test_support::MakeWorld;
+using test_support::Swing;
 
 constexpr double kFps = 60.0;
 constexpr double kAngleToleranceDeg = 1e-6;
@@ -179,7 +179,7 @@ TEST_F(AnimationMetricsTest, StanceAndDoubleSupportFromPosedContacts) {
 
 TEST_F(AnimationMetricsTest, CrossingClearanceFromThePosedFoot) {
   // A 5 cm box under the left foot; the body is 20 cm up through the left swing over it.
-  world_ = MakeWorld({testing::BoxObstacle("brick", {0.0875, 0.1}, {0.1, 0.3}, 0.05)});
+  world_ = MakeWorld({test_support::BoxObstacle("brick", {0.0875, 0.1}, {0.1, 0.3}, 0.05)});
   actor_.footsteps = {Swing(record::Foot::kLeft, 0.2, 0.6, {0.0875, -0.3}, {0.0875, 0.4}),
                       Swing(record::Foot::kRight, 0.8, 1.0, {-0.0875, -0.3}, {-0.0875, 0.4})};
   record::Crossing crossing;
@@ -204,7 +204,7 @@ TEST_F(AnimationMetricsTest, ToeInsideABoxIsReported) {
   Clip clip = Standing(10);
   const Vec3 toe = Posed(clip, 0)[skeleton_.joints.size() + 3];  // end sites: head, hands, toes
   ASSERT_NEAR(toe.x(), 0.0875, 1e-9);                            // the left toe tip
-  world_ = MakeWorld({testing::BoxObstacle("box", {toe.x(), toe.z() + 0.004}, {0.04, 0.04}, 0.1)});
+  world_ = MakeWorld({test_support::BoxObstacle("box", {toe.x(), toe.z() + 0.004}, {0.04, 0.04}, 0.1)});
   // Only frames 3 to 5 have the toe inside: the others lift the body clear of the box.
   for (int f : {0, 1, 2, 6, 7, 8, 9}) clip.frames[f].root_position.y() += 0.2;
   const AnimationMetrics m = MeasureAnimation(skeleton_, clip, actor_, world_);

@@ -10,17 +10,17 @@ namespace tauwalk::eval {
 namespace {
 
 using record::Foot;
-using testing::BoxObstacle;
-using testing::CylinderObstacle;
-using testing::Key;
-using testing::MakeActor;
-using testing::MakeRun;
-using testing::MakeWorld;
-using testing::Swing;
+using test_support::BoxObstacle;
+using test_support::CylinderObstacle;
+using test_support::Key;
+using test_support::MakeActor;
+using test_support::MakeRun;
+using test_support::MakeWorld;
+using test_support::Swing;
 
 constexpr double kDepthTol = 1e-9;
 constexpr double kTimeTol = 1e-9;
-constexpr double kHalfWidth = testing::kAdultHalfWidthM;
+constexpr double kHalfWidth = test_support::kAdultHalfWidthM;
 
 TEST(Contacts, FootLandingOnBoxEdge) {
   // Box x in [0.9, 1.1]; the left foot lands centred at x = 0.8, its toe reaching 0.93965.

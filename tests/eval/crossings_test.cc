@@ -10,14 +10,14 @@ namespace tauwalk::eval {
 namespace {
 
 using record::Foot;
-using testing::BoxObstacle;
-using testing::CylinderObstacle;
-using testing::Key;
-using testing::MakeActor;
-using testing::MakeRun;
-using testing::MakeWorld;
-using testing::Raised;
-using testing::Swing;
+using test_support::BoxObstacle;
+using test_support::CylinderObstacle;
+using test_support::Key;
+using test_support::MakeActor;
+using test_support::MakeRun;
+using test_support::MakeWorld;
+using test_support::Raised;
+using test_support::Swing;
 
 constexpr double kFractionTol = 1e-9;  // chord midpoints of axis-aligned boxes are exact
 constexpr double kClearanceTol = 1e-9;

@@ -13,7 +13,7 @@
 #include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::eval::testing {
+namespace tauwalk::test_support {
 
 // A 1.75 m adult at 1.35 m/s (body.h ratios): knee 0.49875 m, shoulder half width 0.226625 m, foot
 // 0.266 m long (heel 0.12635 m behind its centre, toe 0.13965 m ahead) and 0.09625 m wide, normal
@@ -73,4 +73,4 @@ inline record::RunRecord MakeRun(std::vector<record::ActorRecord> actors) {
   return run;
 }
 
-}  // namespace tauwalk::eval::testing
+}  // namespace tauwalk::test_support

@@ -11,11 +11,11 @@ namespace tauwalk::eval {
 namespace {
 
 using record::Foot;
-using testing::Key;
-using testing::MakeActor;
-using testing::MakeRun;
-using testing::MakeWorld;
-using testing::Swing;
+using test_support::Key;
+using test_support::MakeActor;
+using test_support::MakeRun;
+using test_support::MakeWorld;
+using test_support::Swing;
 
 constexpr double kTol = 1e-9;         // exact arithmetic on hand values
 constexpr double kStepPeriodS = 0.5;  // one landing every 0.5 s

@@ -11,8 +11,8 @@
 namespace tauwalk::eval {
 namespace {
 
-using testing::Key;
-using testing::MakeActor;
+using test_support::Key;
+using test_support::MakeActor;
 
 constexpr double kTol = 1e-12;
 
@@ -51,7 +51,7 @@ TEST(RootAt, PathLengthOfAnArcIsSpeedTimesTime) {
   // The metrics' distance is key speed x duration: a quarter circle of radius 1 m is pi/2 m.
   record::ActorRecord a = MakeActor("walker", {0.0, -0.05}, {0.0, 0.05});
   a.root = {Key(0.0, {0.0, 0.0}, kPi / 2), Key(1.0, {1.0, -1.0}, 0.0, kPi / 2)};
-  const RunMetrics m = Evaluate(testing::MakeWorld({}), testing::MakeRun({a}));
+  const RunMetrics m = Evaluate(test_support::MakeWorld({}), test_support::MakeRun({a}));
   EXPECT_NEAR(m.actors[0].gait.distance_m, kPi / 2, kTol);
 }
 

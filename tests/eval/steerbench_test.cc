@@ -12,18 +12,18 @@
 namespace tauwalk::eval {
 namespace {
 
-using testing::BoxObstacle;
-using testing::CylinderObstacle;
-using testing::Key;
-using testing::MakeActor;
-using testing::MakeRun;
-using testing::MakeWorld;
+using test_support::BoxObstacle;
+using test_support::CylinderObstacle;
+using test_support::Key;
+using test_support::MakeActor;
+using test_support::MakeRun;
+using test_support::MakeWorld;
 
 // Figures summed from positions sampled every 0.05 s: only rounding separates them from the paper.
 constexpr double kTol = 1e-9;
 // Acceleration divides velocity differences (rounding of ~1e-15 m/s) by 0.05 s, frame after frame.
 constexpr double kAccelerationTol = 1e-9;
-constexpr double kRadius = testing::kAdultHalfWidthM;
+constexpr double kRadius = test_support::kAdultHalfWidthM;
 // Its leg length, 0.53 x 1.75 m, and the step-over limit 0.4 L = 0.371 m.
 constexpr double kLegLength = 0.9275;
 constexpr double kStepOverLimitM = 0.4 * kLegLength;

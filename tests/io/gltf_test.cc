@@ -18,8 +18,8 @@
 namespace tauwalk::io {
 namespace {
 
-using testing_fixtures::HandBuiltActor;
-using testing_fixtures::KerbsideScene;
+using test_support::HandBuiltActor;
+using test_support::KerbsideScene;
 
 constexpr double kFloatTolerance = 1e-5;  // float32 storage of metre-scale values [m]
 

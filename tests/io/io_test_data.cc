@@ -1,6 +1,6 @@
 #include "io/io_test_data.h"
 
-namespace tauwalk::io::testing {
+namespace tauwalk::test_support {
 
 scene::SceneDesc MakeTestScene() {
   scene::SceneDesc scene;
@@ -204,4 +204,4 @@ eval::RunMetrics MakeTestMetrics(const world::World& world) {
   return metrics;
 }
 
-}  // namespace tauwalk::io::testing
+}  // namespace tauwalk::test_support

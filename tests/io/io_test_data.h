@@ -11,7 +11,7 @@
 #include "tauwalk/record/locomotion_record.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::io::testing {
+namespace tauwalk::test_support {
 
 // "post" (cylinder, 3.5 m), "can" (cylinder, 0.12 m), "rail" (yawed box, 0.3 m).
 scene::SceneDesc MakeTestScene();
@@ -33,4 +33,4 @@ inline std::vector<std::string> Keys(const Json& object) {
   return keys;
 }
 
-}  // namespace tauwalk::io::testing
+}  // namespace tauwalk::test_support

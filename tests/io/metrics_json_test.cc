@@ -13,13 +13,13 @@
 namespace tauwalk::io {
 namespace {
 
-using testing::Json;
-using testing::Keys;
+using test_support::Json;
+using test_support::Keys;
 
 class MetricsJsonTest : public ::testing::Test {
  protected:
   MetricsJsonTest()
-      : world_(testing::MakeTestScene()), metrics_(testing::MakeTestMetrics(world_)) {}
+      : world_(test_support::MakeTestScene()), metrics_(test_support::MakeTestMetrics(world_)) {}
 
   std::string Text() const { return MetricsToJson(metrics_); }
   Json Parsed() const { return Json::parse(Text()); }
@@ -113,7 +113,7 @@ TEST_F(MetricsJsonTest, WritesContacts) {
 
 TEST_F(MetricsJsonTest, IdenticalInputGivesIdenticalBytes) {
   const std::string first = Text();
-  EXPECT_EQ(first, MetricsToJson(testing::MakeTestMetrics(world_)));
+  EXPECT_EQ(first, MetricsToJson(test_support::MakeTestMetrics(world_)));
   ASSERT_FALSE(first.empty());
   EXPECT_EQ(first.back(), '\n');
 }
@@ -186,7 +186,7 @@ TEST_F(MetricsJsonTest, WritesAnimationFiguresPerActor) {
 
 TEST_F(MetricsJsonTest, AnimationFiguresGiveIdenticalBytes) {
   EXPECT_EQ(MetricsToJson(metrics_, {MakeAnimation(), MakeAnimation()}),
-            MetricsToJson(testing::MakeTestMetrics(world_), {MakeAnimation(), MakeAnimation()}));
+            MetricsToJson(test_support::MakeTestMetrics(world_), {MakeAnimation(), MakeAnimation()}));
 }
 
 // SteerBench scores as ScoreSteerBench would give them, made up so each one is recognisable.
@@ -272,7 +272,7 @@ TEST_F(MetricsJsonTest, WritesSteerBenchBlockAfterActors) {
 
 TEST_F(MetricsJsonTest, SteerBenchScoresOfARecordGiveIdenticalBytes) {
   // Scored from the hand-made run itself, twice.
-  const record::RunRecord run = testing::MakeTestRun(world_);
+  const record::RunRecord run = test_support::MakeTestRun(world_);
   const eval::SteerBenchScores a = eval::ScoreSteerBench(world_, run);
   const eval::SteerBenchScores b = eval::ScoreSteerBench(world_, run);
   const std::string text = MetricsToJson(metrics_, {}, &a);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "support/files.h"
+#include "support/temp_dir_test.h"
 
 namespace tauwalk::io {
 namespace {
@@ -18,21 +19,9 @@ using test_support::Entries;
 using test_support::ReadFile;
 using test_support::WriteFile;
 
-// A fresh folder per test, removed afterwards.
-class OutputDirTest : public ::testing::Test {
+// A fresh folder per test, removed afterwards, and an earlier output in it.
+class OutputDirTest : public test_support::TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("tauwalk_output_dir_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-
   // An earlier output: trace.json and a marker file.
   fs::path MakeEarlierOutput() {
     const fs::path out = root_ / "out";
@@ -48,8 +37,6 @@ class OutputDirTest : public ::testing::Test {
     EXPECT_EQ(ReadFile(out / "trace.json"), "old trace");
     EXPECT_EQ(ReadFile(out / "marker.txt"), "earlier run");
   }
-
-  fs::path root_;
 };
 
 const std::vector<OutputFile> kFiles = {{"trace.json", "{\"a\": 1}\n"}, {"metrics.json", "{}\n"}};

@@ -13,15 +13,15 @@
 namespace tauwalk::io {
 namespace {
 
-using testing::Json;
-using testing::Keys;
+using test_support::Json;
+using test_support::Keys;
 
 class TraceJsonTest : public ::testing::Test {
  protected:
   TraceJsonTest()
-      : world_(testing::MakeTestScene()),
-        run_(testing::MakeTestRun(world_)),
-        metrics_(testing::MakeTestMetrics(world_)) {}
+      : world_(test_support::MakeTestScene()),
+        run_(test_support::MakeTestRun(world_)),
+        metrics_(test_support::MakeTestMetrics(world_)) {}
 
   std::string Text() const { return TraceToJson(world_, run_, metrics_); }
   Json Parsed() const { return Json::parse(Text()); }
@@ -166,7 +166,7 @@ TEST_F(TraceJsonTest, InvalidUtf8InNamesIsReplacedNotThrown) {
 TEST_F(TraceJsonTest, IdenticalInputGivesIdenticalBytes) {
   const std::string first = Text();
   const std::string second =
-      TraceToJson(world_, testing::MakeTestRun(world_), testing::MakeTestMetrics(world_));
+      TraceToJson(world_, test_support::MakeTestRun(world_), test_support::MakeTestMetrics(world_));
   EXPECT_EQ(first, second);
   ASSERT_FALSE(first.empty());
   EXPECT_EQ(first.back(), '\n');

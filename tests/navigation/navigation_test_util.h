@@ -16,7 +16,7 @@
 #include "tauwalk/world/obstacle.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::navigation::test_util {
+namespace tauwalk::test_support {
 
 // Tall enough to be planned around whatever its footprint, unless `planned` says otherwise.
 inline scene::ObstacleDesc Box(std::string id, Vec2 center, Vec2 size, double yaw_deg = 0.0,
@@ -73,4 +73,4 @@ inline double Length(const std::vector<Vec2>& corners) {
   return length;
 }
 
-}  // namespace tauwalk::navigation::test_util
+}  // namespace tauwalk::test_support

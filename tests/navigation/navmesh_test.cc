@@ -13,9 +13,9 @@
 namespace tauwalk::navigation {
 namespace {
 
-using test_util::Box;
-using test_util::Disc;
-using test_util::Scene;
+using test_support::Box;
+using test_support::Disc;
+using test_support::Scene;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 

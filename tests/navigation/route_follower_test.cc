@@ -17,8 +17,8 @@
 namespace tauwalk::navigation {
 namespace {
 
-using test_util::Box;
-using test_util::Scene;
+using test_support::Box;
+using test_support::Scene;
 
 // Points along straight lines, computed in doubles: exact but for rounding. [m]
 constexpr double kExact = 1e-12;
@@ -168,7 +168,7 @@ TEST(RouteFollower, ReplanFromOffTheRouteKeepsTheSceneWaypointsAheadAndTheDestin
   // Heading for the first waypoint again (a new leg, from where it is).
   EXPECT_FALSE(follower.on_last_leg());
   // The new leg keeps clear of the kiosk, as the first did.
-  EXPECT_GE(test_util::MinClearance(f.world, std::vector<Vec2>(route.begin(), route.end())),
+  EXPECT_GE(test_support::MinClearance(f.world, std::vector<Vec2>(route.begin(), route.end())),
             f.mesh.config().agent_radius - f.mesh.config().cell_size);
   // Without a mesh there is nothing to plan on: the old route stands.
   RouteFollower straight;

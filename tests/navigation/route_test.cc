@@ -17,11 +17,11 @@
 namespace tauwalk::navigation {
 namespace {
 
-using test_util::Box;
-using test_util::Disc;
-using test_util::MinClearance;
-using test_util::Scene;
-using test_util::Wall;
+using test_support::Box;
+using test_support::Disc;
+using test_support::MinClearance;
+using test_support::Scene;
+using test_support::Wall;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -84,7 +84,7 @@ TEST(FindRoute, WalksAroundPlannedBoxWithStringPulledCorners) {
   EXPECT_NEAR(route.corners[1].x(), 8.0, r + 3.0 * cell);
   EXPECT_NEAR(route.corners[2].x(), 12.0, r + 3.0 * cell);
   EXPECT_GE(MinClearance(f.world, route.corners), ClearanceTolerance(f.mesh.config()));
-  EXPECT_NEAR(route.length_m, test_util::Length(route.corners), 1e-9);
+  EXPECT_NEAR(route.length_m, test_support::Length(route.corners), 1e-9);
   EXPECT_LT(route.length_m, 21.0);
 }
 

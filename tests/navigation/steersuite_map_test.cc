@@ -38,7 +38,7 @@ TEST(SteerSuiteMap, Brc100dRouteCrossesTheMapClearOfEveryBox) {
   EXPECT_EQ(route->corners.back(), goal);
   EXPECT_GT(route->length_m, (goal - start).norm());
   const NavMeshConfig& c = mesh->config();
-  EXPECT_GE(test_util::MinClearance(world, route->corners, 0.02), c.agent_radius - c.cell_size);
+  EXPECT_GE(test_support::MinClearance(world, route->corners, 0.02), c.agent_radius - c.cell_size);
 }
 
 }  // namespace

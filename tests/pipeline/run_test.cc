@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/files.h"
+#include "support/temp_dir_test.h"
 #include "tauwalk/io/metrics_json.h"
 #include "tauwalk/scene/scene_loader.h"
 
@@ -21,23 +22,7 @@ namespace fs = std::filesystem;
 using test_support::Entries;
 using test_support::ReadFile;
 
-// A fresh folder per test, removed afterwards.
-class PipelineRunTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("tauwalk_pipeline_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-
-  fs::path root_;
-};
+using PipelineRunTest = test_support::TempDirTest;
 
 std::string ScenePath(const char* name) {
   return std::string(TAUWALK_SOURCE_DIR) + "/scenes/" + name;

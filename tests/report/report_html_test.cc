@@ -52,9 +52,9 @@ std::string ElementWithTitle(const std::string& html, const std::string& title) 
 class ReportHtmlTest : public ::testing::Test {
  protected:
   ReportHtmlTest()
-      : world_(io::testing::MakeTestScene()),
-        run_(io::testing::MakeTestRun(world_)),
-        metrics_(io::testing::MakeTestMetrics(world_)) {
+      : world_(test_support::MakeTestScene()),
+        run_(test_support::MakeTestRun(world_)),
+        metrics_(test_support::MakeTestMetrics(world_)) {
     run_.actors[0].route = {{0.0, 0.0}, {10.0, -0.5}, {25.0, 0.0}};
     run_.actors[0].stance_left = {0.0, -0.05};
     run_.actors[0].stance_right = {0.0, 0.05};
@@ -175,12 +175,12 @@ TEST_F(ReportHtmlTest, ColoursObstaclesByWhatWasDoneWithThem) {
 }
 
 TEST_F(ReportHtmlTest, PlannedAndUntouchedObstacles) {
-  scene::SceneDesc scene = io::testing::MakeTestScene();
+  scene::SceneDesc scene = test_support::MakeTestScene();
   scene.obstacles.push_back(test_support::BoxObstacle("shop", {10.0, 6.0}, {12.0, 4.0}, 6.0));
   scene.obstacles.push_back(test_support::CylinderObstacle("bin", {20.0, 3.0}, 0.3, 1.0));
   const world::World world(scene);
   const std::string html =
-      ReportToHtml(world, io::testing::MakeTestRun(world), io::testing::MakeTestMetrics(world));
+      ReportToHtml(world, test_support::MakeTestRun(world), test_support::MakeTestMetrics(world));
   EXPECT_EQ(ElementWithTitle(html, "shop:").rfind("<rect class=\"ob planned\"", 0), 0u) << html;
   EXPECT_EQ(ElementWithTitle(html, "bin:").rfind("<circle class=\"ob other\"", 0), 0u);
 }
@@ -196,13 +196,13 @@ TEST_F(ReportHtmlTest, YawedBoxIsRotatedCounterClockwiseOnThePage) {
 
 TEST_F(ReportHtmlTest, EscapesNamesFromTheScene) {
   const std::string nasty = "a<b&\"c\"";
-  scene::SceneDesc scene = io::testing::MakeTestScene();
+  scene::SceneDesc scene = test_support::MakeTestScene();
   scene.obstacles[1].id = nasty;  // The can.
   const world::World world(scene);
-  record::RunRecord run = io::testing::MakeTestRun(world);
+  record::RunRecord run = test_support::MakeTestRun(world);
   run.scene_name = nasty;
   run.actors[0].name = nasty;
-  eval::RunMetrics metrics = io::testing::MakeTestMetrics(world);
+  eval::RunMetrics metrics = test_support::MakeTestMetrics(world);
   std::vector<eval::RealismTable> realism = {
       {nasty, 1, 2, {RealismRow(nasty, "1 m", "<2", eval::RealismStatus::kWithin, "&")}}};
   const std::string html = ReportToHtml(world, run, metrics, nullptr, realism);
@@ -380,7 +380,7 @@ std::string TwoDecimals(double x) {
 // rail, and passes the post; the stander's lane, 5 m to the side, is clear.
 class ReportDetailTest : public ::testing::Test {
  protected:
-  ReportDetailTest() : scene_(io::testing::MakeTestScene()), world_(scene_) {
+  ReportDetailTest() : scene_(test_support::MakeTestScene()), world_(scene_) {
     run_ = sim::Simulate(scene_, world_).value();
     metrics_ = eval::Evaluate(world_, run_);
   }

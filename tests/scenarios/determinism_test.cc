@@ -9,7 +9,7 @@
 #include "tauwalk/io/trace_json.h"
 #include "tauwalk/scene/builtin_scenes.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 std::string Trace(const ScenarioRun& r) { return io::TraceToJson(*r.world, r.run, r.metrics); }
@@ -38,4 +38,4 @@ TEST(DeterminismTest, ActorOrderDoesNotChangeAnyActorsWalk) {
 }
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

@@ -14,7 +14,7 @@
 #include "tauwalk/scene/builtin_scenes.h"
 #include "tauwalk/scene/scene_loader.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 constexpr double kAgreement = 0.01;  // tracecheck samples the swing at 1/400 of its length
@@ -84,4 +84,4 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceCheckerTest,
                          });
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

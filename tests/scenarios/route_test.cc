@@ -6,7 +6,7 @@
 
 #include "scenarios/scenario_runner.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 scene::ObstacleDesc Wall(const std::string& id, Vec2 center, Vec2 size) {
@@ -89,4 +89,4 @@ TEST(RouteTest, AnEnclosedGoalEndsAtTheClosestPointWithAReason) {
 }
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

@@ -5,7 +5,7 @@
 #include "tauwalk/scene/scene_loader.h"
 #include "tauwalk/sim/simulation.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 // The acceptance band for crossing fractions.
@@ -93,4 +93,4 @@ void ExpectCleanWalk(const ScenarioRun& run) {
   }
 }
 
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

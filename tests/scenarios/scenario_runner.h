@@ -10,7 +10,7 @@
 #include "tauwalk/sim/sim_config.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 
 struct ScenarioRun {
   scene::SceneDesc scene;
@@ -36,4 +36,4 @@ void ExpectHumanLikeCrossing(const eval::CrossingFigures& c, const record::Actor
 // Every actor reached its goal, nothing touched.
 void ExpectCleanWalk(const ScenarioRun& run);
 
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

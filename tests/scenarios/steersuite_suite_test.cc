@@ -16,7 +16,7 @@
 #include "tauwalk/sim/simulation.h"
 #include "tauwalk/world/world.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 const std::filesystem::path kSuite = test_support::SteerSuiteDir();
@@ -108,4 +108,4 @@ INSTANTIATE_TEST_SUITE_P(
     CaseName);
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

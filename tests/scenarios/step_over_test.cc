@@ -3,7 +3,7 @@
 
 #include "scenarios/scenario_runner.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 TEST(StepOverTest, StepsOverCan) {
@@ -94,4 +94,4 @@ TEST(StepOverTest, CansCloseTogetherAreSteppedOverInSequenceWithoutTouching) {
 }
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

@@ -4,7 +4,7 @@
 #include "scenarios/scenario_runner.h"
 #include "tauwalk/scene/builtin_scenes.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 const ScenarioRun& Street() {
@@ -67,4 +67,4 @@ TEST(StreetTest, GaitIsInTheHumanRanges) {
 }
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

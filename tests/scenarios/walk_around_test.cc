@@ -6,7 +6,7 @@
 #include "scenarios/scenario_runner.h"
 #include "tauwalk/record/locomotion_record.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 // The body's side keeps 0.30 m from what it walks around (Hackney & Cinelli 2013).
@@ -62,4 +62,4 @@ TEST(WalkAroundTest, HeadsBackToTheGoalAfterwards) {
 }
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

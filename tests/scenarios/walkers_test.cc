@@ -12,7 +12,7 @@
 #include "support/obstacles.h"
 #include "tauwalk/scene/steersuite_loader.h"
 
-namespace tauwalk::testing {
+namespace tauwalk::test_support {
 namespace {
 
 scene::ActorDesc Actor(const std::string& id, Vec2 start, Vec2 goal, double speed = 1.35) {
@@ -209,4 +209,4 @@ TEST(WalkersTest, ACrowdWalksTheSameInAnyActorOrder) {
 }
 
 }  // namespace
-}  // namespace tauwalk::testing
+}  // namespace tauwalk::test_support

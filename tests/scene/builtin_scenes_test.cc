@@ -15,7 +15,7 @@ namespace {
 
 TEST(StreetScene, Validates) {
   const Status status = ValidateScene(StreetScene(), "street");
-  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_TRUE(status.ok()) << test_support::Describe(status.errors());
 }
 
 TEST(StreetScene, HasOneWalkerAlongTheStreet) {
@@ -49,7 +49,7 @@ TEST(CrowdGridScene, IsValidAndHoldsWhatItWasAskedFor) {
   const SceneDesc scene = CrowdGridScene(spec);
   EXPECT_EQ(scene.name, "grid-500-200-40-s1");
   const Status status = ValidateScene(scene, scene.name);
-  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_TRUE(status.ok()) << test_support::Describe(status.errors());
   EXPECT_EQ(scene.actors.size(), 500u);
   EXPECT_EQ(scene.obstacles.size(), 240u);
   int boxes = 0;
@@ -192,7 +192,7 @@ TEST(CrowdGridScene, NamesItsSideAndReadsBackTheSameScene) {
 TEST(CrowdGridScene, ASmallerSquareHoldsTheCrowdCloserWithShorterTrips) {
   const SceneDesc scene = CrowdGridScene(*ParseCrowdGridName("grid-400-10-w40"));
   const Status status = ValidateScene(scene, scene.name);
-  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_TRUE(status.ok()) << test_support::Describe(status.errors());
   EXPECT_EQ(scene.actors.size(), 400u);
   for (const ActorDesc& a : scene.actors) {
     EXPECT_NEAR((a.goal - a.start).norm(), 20.0, 1e-9) << a.id;

@@ -15,11 +15,11 @@
 namespace tauwalk::scene {
 namespace {
 
-using testing::ExpectOneError;
-using testing::kSource;
-using testing::kWalker;
-using testing::ParseErrors;
-using testing::SceneJson;
+using test_support::ExpectOneError;
+using test_support::kSource;
+using test_support::kWalker;
+using test_support::ParseErrors;
+using test_support::SceneJson;
 
 constexpr std::string_view kCan =
     R"({"id": "can", "shape": "cylinder", "center": [9, 0.1], "radius": 0.035, "height": 0.12})";
@@ -45,7 +45,7 @@ TEST(ParseScene, AcceptsTheDesignExample) {
     ]
   })";
   const Result<SceneDesc> scene = ParseScene(text, "kerbside.json");
-  ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
   EXPECT_EQ(scene->name, "kerbside");
   ASSERT_EQ(scene->obstacles.size(), 4u);
   const ObstacleDesc& rail = scene->obstacles[3];
@@ -68,7 +68,7 @@ TEST(ParseScene, AppliesDefaults) {
                    "height": 0.12}],
     "actors": [{"id": "walker", "start": [0, 0], "goal": [25, 0]}]})";
   const Result<SceneDesc> scene = ParseScene(text, std::string(kSource));
-  ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
   EXPECT_EQ(scene->name, "");
   const ObstacleDesc& shop = scene->obstacles[0];
   EXPECT_EQ(shop.yaw_deg, 0.0);
@@ -89,7 +89,7 @@ TEST(ParseScene, NoObstaclesIsAScene) {
   const Result<SceneDesc> scene = ParseScene(
       R"({"format": "tauwalk.scene/1", "actors": [{"id": "a", "start": [0, 0], "goal": [1, 0]}]})",
       std::string(kSource));
-  ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
   EXPECT_TRUE(scene->obstacles.empty());
 }
 
@@ -103,7 +103,7 @@ TEST(ParseScene, ReadsEveryOptionalField) {
                    "shoulder_width": 0.4, "step_length": 0.7, "step_time": 0.55,
                    "step_width": 0}})");
   const Result<SceneDesc> scene = ParseScene(text, std::string(kSource));
-  ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
   const ObstacleDesc& crate = scene->obstacles[0];
   EXPECT_EQ(crate.yaw_deg, -30.0);
   ASSERT_TRUE(crate.planned.has_value());
@@ -155,7 +155,7 @@ TEST(ParseScene, RejectsSizeAndYawOnACylinder) {
   const std::vector<Error> errors =
       ParseErrors(SceneJson(R"({"id": "c", "shape": "cylinder", "center": [14, 0],
                                 "size": [1, 1], "radius": 0.5, "height": 0.3, "yaw_deg": 10})"));
-  ASSERT_EQ(errors.size(), 2u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 2u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].path, "/obstacles/0/size");
   EXPECT_EQ(errors[0].message,
             R"(unknown key "size" (expected one of: id, shape, center, radius, height, planned))");
@@ -211,7 +211,7 @@ TEST(ParseScene, RejectsAnEmptyActorList) {
 
 TEST(ParseScene, RejectsMissingObstacleKeys) {
   const std::vector<Error> errors = ParseErrors(SceneJson(R"({"shape": "box", "center": [1, 5]})"));
-  ASSERT_EQ(errors.size(), 3u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 3u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].path, "/obstacles/0/id");
   EXPECT_EQ(errors[0].message, R"(missing required key "id" (expected a non-empty string))");
   EXPECT_EQ(errors[1].path, "/obstacles/0/size");
@@ -236,7 +236,7 @@ TEST(ParseScene, RejectsMissingCylinderRadius) {
 
 TEST(ParseScene, RejectsMissingActorKeys) {
   const std::vector<Error> errors = ParseErrors(SceneJson("", R"({"speed": 1.2})"));
-  ASSERT_EQ(errors.size(), 3u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 3u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].path, "/actors/0/id");
   EXPECT_EQ(errors[1].path, "/actors/0/start");
   EXPECT_EQ(errors[1].message, R"(missing required key "start" (expected [x, z] (2 numbers)))");
@@ -416,7 +416,7 @@ TEST(ParseScene, AcceptsActorRangeEnds) {
       SceneJson("", R"({"id": "a", "start": [0, 0], "goal": [9, 0], "height": 0.5, "speed": 2.5},
                        {"id": "b", "start": [0, 1], "goal": [9, 1], "height": 2.5, "speed": 0.3})"),
       std::string(kSource));
-  EXPECT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  EXPECT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
 }
 
 TEST(ParseScene, RejectsAnActorSpeedOutOfRange) {
@@ -479,7 +479,7 @@ TEST(ParseScene, AllowsAnObstacleAndAnActorToShareAnId) {
       SceneJson(R"({"id": "walker", "shape": "cylinder", "center": [12, 3], "radius": 0.1,
                     "height": 1})"),
       std::string(kSource));
-  EXPECT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  EXPECT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
 }
 
 // --- Footprints ---------------------------------------------------------------------------------
@@ -524,7 +524,7 @@ TEST(ParseScene, RotatesBoxFootprintsByTheirYaw) {
                  ErrorCode::kInvalidScene, "/actors/0/start", {R"(inside obstacle "plank")"});
   const Result<SceneDesc> clear = ParseScene(
       SceneJson(box, R"({"id": "w", "start": [1, 1], "goal": [9, 0]})"), std::string(kSource));
-  EXPECT_TRUE(clear.ok()) << testing::Describe(clear.errors());
+  EXPECT_TRUE(clear.ok()) << test_support::Describe(clear.errors());
 }
 
 // --- Malformed JSON -----------------------------------------------------------------------------
@@ -536,7 +536,7 @@ TEST(ParseScene, ReportsTheLineAndColumnOfASyntaxError) {
       "  \"actors\": [{\"id\": \"w\" \"start\": [0, 0]}]\n"
       "}\n";
   const std::vector<Error> errors = ParseErrors(text);
-  ASSERT_EQ(errors.size(), 1u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 1u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].code, ErrorCode::kSyntax);
   EXPECT_EQ(errors[0].file, kSource);
   EXPECT_EQ(errors[0].path, "");
@@ -632,9 +632,9 @@ TEST(ParseScene, ReportsEveryErrorInDocumentOrder) {
       {"/obstacles/2/radius", ErrorCode::kSchema},
       {"/obstacles/2/id", ErrorCode::kSchema},
   };
-  ASSERT_EQ(errors.size(), expected.size()) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), expected.size()) << test_support::Describe(errors);
   for (std::size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_EQ(errors[i].path, expected[i].first) << i << testing::Describe(errors);
+    EXPECT_EQ(errors[i].path, expected[i].first) << i << test_support::Describe(errors);
     EXPECT_EQ(errors[i].code, expected[i].second) << errors[i].ToString();
     EXPECT_EQ(errors[i].file, kSource);
   }
@@ -649,7 +649,7 @@ TEST(ParseScene, DoesNotPileErrorsOnAValueThatCouldNotBeRead) {
   // a footprint that could not be read is not used to test starts.
   const std::vector<Error> errors = ParseErrors(SceneJson(
       R"({"id": "b", "shape": "box", "center": [0, 0], "size": "big", "height": "tall"})"));
-  ASSERT_EQ(errors.size(), 2u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 2u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].path, "/obstacles/0/size");
   EXPECT_EQ(errors[1].path, "/obstacles/0/height");
 }
@@ -719,7 +719,7 @@ TEST_P(BadSceneFile, ReportsExactlyOneError) {
   const std::string path = ScenePath(bad.name);
   const Result<SceneDesc> result = LoadSceneFile(path);
   ASSERT_FALSE(result.ok());
-  ASSERT_EQ(result.errors().size(), 1u) << testing::Describe(result.errors());
+  ASSERT_EQ(result.errors().size(), 1u) << test_support::Describe(result.errors());
   const Error& error = result.errors()[0];
   EXPECT_EQ(error.code, bad.code) << error.ToString();
   EXPECT_EQ(error.file, path);

@@ -10,7 +10,7 @@
 #include "tauwalk/scene/scene_desc.h"
 #include "tauwalk/scene/scene_loader.h"
 
-namespace tauwalk::scene::testing {
+namespace tauwalk::test_support {
 
 inline constexpr std::string_view kSource = "test.json";
 
@@ -25,7 +25,7 @@ inline std::string SceneJson(std::string_view obstacles, std::string_view actors
 
 // The errors of a document that must not parse (none, and a test failure, if it does).
 inline std::vector<Error> ParseErrors(std::string_view text) {
-  const Result<SceneDesc> result = ParseScene(text, std::string(kSource));
+  const Result<scene::SceneDesc> result = scene::ParseScene(text, std::string(kSource));
   EXPECT_FALSE(result.ok()) << "parsed, but should not have: " << text;
   if (result.ok()) return {};
   return result.errors();
@@ -66,17 +66,17 @@ inline void ExpectSameOptional(const std::optional<double>& a, const std::option
 }
 
 // Field-by-field equality (within `tolerance` for numbers), so a failure names the field.
-inline void ExpectSameScene(const SceneDesc& a, const SceneDesc& b, double tolerance) {
+inline void ExpectSameScene(const scene::SceneDesc& a, const scene::SceneDesc& b, double tolerance) {
   EXPECT_EQ(a.name, b.name);
   ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
   for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
     SCOPED_TRACE("obstacle " + std::to_string(i));
-    const ObstacleDesc& p = a.obstacles[i];
-    const ObstacleDesc& q = b.obstacles[i];
+    const scene::ObstacleDesc& p = a.obstacles[i];
+    const scene::ObstacleDesc& q = b.obstacles[i];
     EXPECT_EQ(p.id, q.id);
     EXPECT_EQ(p.shape, q.shape);
     ExpectSameVec(p.center, q.center, tolerance);
-    if (p.shape == Shape::kBox) {
+    if (p.shape == scene::Shape::kBox) {
       ExpectSameVec(p.size, q.size, tolerance);
       EXPECT_NEAR(p.yaw_deg, q.yaw_deg, tolerance);
     } else {
@@ -88,8 +88,8 @@ inline void ExpectSameScene(const SceneDesc& a, const SceneDesc& b, double toler
   ASSERT_EQ(a.actors.size(), b.actors.size());
   for (std::size_t i = 0; i < a.actors.size(); ++i) {
     SCOPED_TRACE("actor " + std::to_string(i));
-    const ActorDesc& p = a.actors[i];
-    const ActorDesc& q = b.actors[i];
+    const scene::ActorDesc& p = a.actors[i];
+    const scene::ActorDesc& q = b.actors[i];
     EXPECT_EQ(p.id, q.id);
     ExpectSameVec(p.start, q.start, tolerance);
     ExpectSameVec(p.goal, q.goal, tolerance);
@@ -114,4 +114,4 @@ inline void ExpectSameScene(const SceneDesc& a, const SceneDesc& b, double toler
   }
 }
 
-}  // namespace tauwalk::scene::testing
+}  // namespace tauwalk::test_support

@@ -47,7 +47,7 @@ void ExpectOneError(const SceneDesc& scene, ErrorCode code, const std::string& p
                     const std::string& fragment) {
   const Status status = ValidateScene(scene, "built.json");
   ASSERT_FALSE(status.ok());
-  ASSERT_EQ(status.errors().size(), 1u) << testing::Describe(status.errors());
+  ASSERT_EQ(status.errors().size(), 1u) << test_support::Describe(status.errors());
   const Error& error = status.errors()[0];
   EXPECT_EQ(error.code, code);
   EXPECT_EQ(error.file, "built.json");
@@ -57,7 +57,7 @@ void ExpectOneError(const SceneDesc& scene, ErrorCode code, const std::string& p
 
 TEST(ValidateScene, AcceptsAValidScene) {
   const Status status = ValidateScene(SmallScene(), "built.json");
-  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_TRUE(status.ok()) << test_support::Describe(status.errors());
 }
 
 TEST(ValidateScene, UsesJsonPointerPaths) {
@@ -93,7 +93,7 @@ TEST(ValidateScene, IgnoresTheOtherShapesFields) {
   scene.obstacles[1].size = {-1, kNaN};
   scene.obstacles[1].yaw_deg = kInf;
   const Status status = ValidateScene(scene, "built.json");
-  EXPECT_TRUE(status.ok()) << testing::Describe(status.errors());
+  EXPECT_TRUE(status.ok()) << test_support::Describe(status.errors());
 }
 
 TEST(ValidateScene, RejectsRepeatedIds) {
@@ -133,7 +133,7 @@ TEST(ValidateScene, ReportsEveryErrorInFieldOrder) {
   scene.actors[0].height = 2.6;
   scene.actors[0].start_time = -0.5;
   const Status status = ValidateScene(scene, "built.json");
-  ASSERT_EQ(status.errors().size(), 5u) << testing::Describe(status.errors());
+  ASSERT_EQ(status.errors().size(), 5u) << test_support::Describe(status.errors());
   EXPECT_EQ(status.errors()[0].path, "/obstacles/0/id");
   EXPECT_EQ(status.errors()[1].path, "/obstacles/1/height");
   EXPECT_EQ(status.errors()[2].path, "/actors/0/height");

@@ -17,7 +17,7 @@ constexpr double kExact = 0.0;
 
 SceneDesc ReadBack(const std::string& text) {
   const Result<SceneDesc> scene = ParseScene(text, "written.json");
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : testing::Describe(scene.errors())) << "\n" << text;
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : test_support::Describe(scene.errors())) << "\n" << text;
   return scene.ok() ? scene.value() : SceneDesc{};
 }
 
@@ -58,12 +58,12 @@ SceneDesc EveryField() {
 
 TEST(SceneToJson, StreetRoundTrips) {
   const SceneDesc street = StreetScene();
-  testing::ExpectSameScene(ReadBack(SceneToJson(street)), street, kExact);
+  test_support::ExpectSameScene(ReadBack(SceneToJson(street)), street, kExact);
 }
 
 TEST(SceneToJson, EveryFieldRoundTrips) {
   const SceneDesc scene = EveryField();
-  testing::ExpectSameScene(ReadBack(SceneToJson(scene)), scene, kExact);
+  test_support::ExpectSameScene(ReadBack(SceneToJson(scene)), scene, kExact);
 }
 
 TEST(SceneToJson, IsByteStable) {
@@ -73,7 +73,7 @@ TEST(SceneToJson, IsByteStable) {
   const std::string once = SceneToJson(scene);
   EXPECT_EQ(SceneToJson(scene), once);
   const SceneDesc read = ReadBack(once);
-  testing::ExpectSameScene(read, scene, kWriteTolerance);
+  test_support::ExpectSameScene(read, scene, kWriteTolerance);
   EXPECT_EQ(SceneToJson(read), once);
   EXPECT_NE(once.find("\"height\": 0.3,"), std::string::npos) << once;
   EXPECT_NE(once.find("\"center\": [5, 2.333333333]"), std::string::npos) << once;

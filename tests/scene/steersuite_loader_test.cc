@@ -84,7 +84,7 @@ int LineOf(const std::string& text, const std::string& needle) {
 
 SceneDesc Parsed(const std::string& text, const SteerSuiteOptions& options = {}) {
   Result<SceneDesc> scene = ParseSteerSuiteCase(text, kSource, options);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : testing::Describe(scene.errors()));
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : test_support::Describe(scene.errors()));
   if (!scene.ok()) return {};
   return std::move(scene).value();
 }
@@ -100,7 +100,7 @@ std::vector<Error> Errors(const std::string& text) {
 void ExpectOneError(const std::string& text, ErrorCode code, const std::string& path,
                     const std::vector<std::string>& fragments) {
   const std::vector<Error> errors = Errors(text);
-  ASSERT_EQ(errors.size(), 1u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 1u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].code, code) << errors[0].ToString();
   EXPECT_EQ(errors[0].file, kSource);
   EXPECT_EQ(errors[0].path, path) << errors[0].ToString();
@@ -386,7 +386,7 @@ TEST(SteerSuiteRegions, NothingOverlaps) {
 TEST(SteerSuiteRegions, SameInputSameScene) {
   const SceneDesc first = Parsed(kRegions);
   const SceneDesc second = Parsed(kRegions);
-  testing::ExpectSameScene(first, second, 0.0);
+  test_support::ExpectSameScene(first, second, 0.0);
   // Byte for byte, as the run writes it.
   EXPECT_EQ(SceneToJson(first), SceneToJson(second));
 }
@@ -431,7 +431,7 @@ TEST(SteerSuiteRegions, GoldenPlacement) {
 TEST(SteerSuiteErrors, MalformedXmlNamesTheLine) {
   const std::string text = Case("  <obstacle>\n    <xmin>1</xmax>\n  </obstacle>\n");
   const std::vector<Error> errors = Errors(text);
-  ASSERT_EQ(errors.size(), 1u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 1u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].code, ErrorCode::kSyntax);
   EXPECT_EQ(errors[0].path, "line " + std::to_string(LineOf(text, "<xmin>1</xmax>")));
   EXPECT_NE(errors[0].message.find("malformed XML"), std::string::npos) << errors[0].message;
@@ -439,7 +439,7 @@ TEST(SteerSuiteErrors, MalformedXmlNamesTheLine) {
 
 TEST(SteerSuiteErrors, UnclosedElementIsMalformed) {
   const std::vector<Error> errors = Errors("<SteerBenchTestCase>\n  <header>\n");
-  ASSERT_EQ(errors.size(), 1u) << testing::Describe(errors);
+  ASSERT_EQ(errors.size(), 1u) << test_support::Describe(errors);
   EXPECT_EQ(errors[0].code, ErrorCode::kSyntax);
   EXPECT_EQ(errors[0].path.rfind("line ", 0), 0u) << errors[0].path;
 }
@@ -583,7 +583,7 @@ TEST(SteerSuiteErrors, ReportsEveryProblemAtOnce) {
   <obstacle><xmin>0</xmin><xmax>1</xmax><ymin>0</ymin><ymax>1</ymax><zmin>0</zmin></obstacle>
   <wormhole/>
 )" + Agent(0, 0, 10, 0) + "  <agentEmitter/>\n");
-  EXPECT_EQ(Errors(text).size(), 3u) << testing::Describe(Errors(text));
+  EXPECT_EQ(Errors(text).size(), 3u) << test_support::Describe(Errors(text));
 }
 
 TEST(SteerSuiteFiles, MissingFileIsAnIoError) {
@@ -614,7 +614,7 @@ TEST(SteerSuiteFiles, LowVariantsHaveObstaclesToStepOver) {
     SCOPED_TRACE(name);
     const Result<SceneDesc> scene =
         LoadSteerSuiteFile(std::string(TAUWALK_SOURCE_DIR) + "/scenes/steersuite/" + name);
-    ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+    ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
     const auto low =
         std::count_if(scene->obstacles.begin(), scene->obstacles.end(), [](const ObstacleDesc& o) {
           const double depth = std::min(o.size.x(), o.size.y());
@@ -678,7 +678,7 @@ TEST(SteerSuiteSharedCases, EachLoadsOrIsRefusedByName) {
     const Result<SceneDesc> scene = LoadSteerSuiteFile(entry.path().string());
     const auto refusal = kRefused.find(name);
     if (refusal == kRefused.end()) {
-      ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+      ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
       EXPECT_TRUE(ValidateScene(scene.value(), name).ok());
       ++loaded;
       // The counts agree with the index, written independently of this reader.
@@ -712,7 +712,7 @@ TEST(SteerSuiteSharedCases, ExampleNamesEachUnsupportedGoal) {
   for (const Error& error : scene.errors()) places.push_back(error.path);
   EXPECT_EQ(places, (std::vector<std::string>{"line 142: <fleeDynamicTarget>",
                                               "line 161: <seekDynamicTarget>", "line 195: <idle>"}))
-      << testing::Describe(scene.errors());
+      << test_support::Describe(scene.errors());
 }
 
 TEST(SteerSuiteSharedCases, SmallCasesAllLoadButTheEmitters) {
@@ -734,7 +734,7 @@ TEST(SteerSuiteSharedCases, DragonAgeMapKeepsItsBoxes) {
   const fs::path file = SharedCases() / "dragon_age" / "brc100d-1Agent.xml";
   if (!fs::exists(file)) GTEST_SKIP() << test_support::NoSteerSuiteCases();
   const Result<SceneDesc> scene = LoadSteerSuiteFile(file.string());
-  ASSERT_TRUE(scene.ok()) << testing::Describe(scene.errors());
+  ASSERT_TRUE(scene.ok()) << test_support::Describe(scene.errors());
   ASSERT_EQ(scene->obstacles.size(), 1948u);
   // Its first box: x -256..255.99, z -245.99..-245.01, 1 m tall.
   const ObstacleDesc& first = scene->obstacles[0];

@@ -1,3 +1,4 @@
+#include "support/obstacles.h"
 #include "tauwalk/sim/simulation.h"
 
 #include <gtest/gtest.h>
@@ -11,15 +12,7 @@
 namespace tauwalk::sim {
 namespace {
 
-scene::SceneDesc OpenGround(Vec2 goal = {10.0, 0.0}) {
-  scene::SceneDesc s;
-  s.name = "open";
-  scene::ActorDesc a;
-  a.id = "walker";
-  a.goal = goal;
-  s.actors.push_back(a);
-  return s;
-}
+using test_support::OpenGround;
 
 TEST(SimulationTest, TheReadmeQuickStartRuns) {
   Result<scene::SceneDesc> scene =

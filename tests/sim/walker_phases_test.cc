@@ -2,20 +2,13 @@
 // until its start time, then walking; out of time, it stops where it is and is done.
 #include <gtest/gtest.h>
 
+#include "support/obstacles.h"
 #include "tauwalk/sim/crowd.h"
 
 namespace tauwalk::sim {
 namespace {
 
-scene::SceneDesc OpenGround(Vec2 goal) {
-  scene::SceneDesc s;
-  s.name = "open";
-  scene::ActorDesc a;
-  a.id = "walker";
-  a.goal = goal;
-  s.actors.push_back(a);
-  return s;
-}
+using test_support::OpenGround;
 
 // Steps `crowd` until its time reaches `t` (or everyone is done).
 void StepUntil(Crowd& crowd, double t) {

@@ -1,4 +1,4 @@
-// Obstacles for test scenes, described as a scene file would give them.
+// Obstacles and scenes for tests, described as a scene file would give them.
 #pragma once
 
 #include <optional>
@@ -37,6 +37,17 @@ inline scene::ObstacleDesc CylinderObstacle(std::string id, Vec2 center, double 
   d.height = height;
   d.planned = planned;
   return d;
+}
+
+// One walker, "walker", from the origin to `goal` across open ground: the scene "open".
+inline scene::SceneDesc OpenGround(Vec2 goal = {10.0, 0.0}) {
+  scene::SceneDesc s;
+  s.name = "open";
+  scene::ActorDesc a;
+  a.id = "walker";
+  a.goal = goal;
+  s.actors.push_back(a);
+  return s;
 }
 
 }  // namespace tauwalk::test_support
