@@ -116,13 +116,85 @@ class PendingFile {
   std::string error_;
 };
 
+// The scenes to bench, as (row name, scene file or grid name): the sweep's, or those named, with
+// SteerSuite's large cases, or the default grids.
+std::vector<std::pair<std::string, std::string>> SceneNames(
+    const BenchOptions& options, const std::optional<bench::Sweep>& sweep) {
+  std::vector<std::pair<std::string, std::string>> names;
+  if (sweep) {
+    for (const bench::SweepPoint& p : sweep->points) names.emplace_back(p.name, p.name);
+    return names;
+  }
+  for (const std::string& name : options.scenes) names.emplace_back(name, name);
+  if (!options.steersuite_dir.empty()) {
+    for (const char* c : kSteerSuiteLargeCases) {
+      names.emplace_back(fs::path(c).stem().string(),
+                         (fs::path(options.steersuite_dir) / c).string());
+    }
+  }
+  if (names.empty()) {
+    for (const std::string& name : bench::DefaultBenchScenes()) names.emplace_back(name, name);
+  }
+  return names;
+}
+
+// One row of the table: aligned columns, or Markdown.
+void PrintRow(const std::vector<std::string>& cells, bool markdown) {
+  std::string line = markdown ? "|" : "";
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (markdown) {
+      line += fmt::format(" {} |", cells[i]);
+    } else if (i == 0) {
+      line += fmt::format("{:<22}", cells[i]);
+    } else if (i == 1) {
+      line += fmt::format(" {:<12}", cells[i]);
+    } else {
+      line += fmt::format(" {:>15}", cells[i]);
+    }
+  }
+  fmt::print("{}\n", line);
+}
+
+// A row of the table: one system on one scene.
+std::vector<std::string> MeasureCells(const std::string& scene, const CrowdMeasure& m) {
+  const CrowdQuality& q = m.quality;
+  return {scene,
+          m.system,
+          Ns(m.median_ns()),
+          fmt::format("{}-{}", Ns(m.min_ns()), Ns(m.max_ns())),
+          fmt::format("{:.0f}", kFrameNs / std::max(m.median_ns(), 1e-9)),
+          fmt::format("{:.2f}", m.setup_s),
+          fmt::format("{:.1f}", m.bytes_per_actor / 1024.0),
+          fmt::format("{}/{}", q.arrived, q.actors),
+          fmt::format("{:.3f}", q.overlaps_per_actor),
+          fmt::format("{:.3f}", q.obstacle_hits_per_actor)};
+}
+
+// Writes the growth sweep's plot, its caption saying how it was measured.
+bool CommitGrowthPlot(const BenchOptions& options, const std::string& conditions,
+                      const bench::Sweep& sweep, PendingFile& plot) {
+  std::vector<std::string> caption = {
+      fmt::format("Median time per actor-step of each scene (tauwalk bench: {}).", conditions),
+      fmt::format("Crowd grids (scene::CrowdGridScene): starts 1 m apart, 100 m trips (half the "
+                  "side on a smaller square); a crowded square holds fewer than asked for, and "
+                  "each point is at the count made.")};
+  if (!options.no_detour) {
+    caption.push_back(
+        fmt::format("DetourCrowd on tauwalk's navigation mesh, RecastDemo's "
+                    "settings; not run above {} agents (its proximity grid's 16-bit links).",
+                    bench::kDetourCrowdMostAgents));
+  }
+  return plot.Commit(bench::GrowthPlotSvg("tauwalk bench --growth: time per actor-step as the crowd "
+                                  "grows",
+                                  caption, sweep.panels));
+}
+
 }  // namespace
 
 int BenchCommand(const BenchOptions& options) {
   const bool growth = !options.growth.output.empty();
   std::optional<PendingFile> plot;
   std::optional<bench::Sweep> sweep;
-  std::vector<std::pair<std::string, std::string>> names;  // Row name, path.
   if (growth) {
     plot.emplace(options.growth.output);
     if (!plot->error().empty()) {
@@ -130,19 +202,8 @@ int BenchCommand(const BenchOptions& options) {
       return kExitBadInput;
     }
     sweep = bench::MakeSweep(options.growth, !options.no_detour);
-    for (const bench::SweepPoint& p : sweep->points) names.emplace_back(p.name, p.name);
-  } else {
-    for (const std::string& name : options.scenes) names.emplace_back(name, name);
-    if (!options.steersuite_dir.empty()) {
-      for (const char* c : kSteerSuiteLargeCases) {
-        names.emplace_back(fs::path(c).stem().string(),
-                           (fs::path(options.steersuite_dir) / c).string());
-      }
-    }
-    if (names.empty()) {
-      for (const std::string& name : bench::DefaultBenchScenes()) names.emplace_back(name, name);
-    }
   }
+  const std::vector<std::pair<std::string, std::string>> names = SceneNames(options, sweep);
   // Every scene is read (and checked) before anything is run.
   std::vector<NamedScene> scenes;
   for (const auto& [name, path] : names) {
@@ -156,21 +217,7 @@ int BenchCommand(const BenchOptions& options) {
   spec.threads = options.threads;
   spec.measured_steps = static_cast<int>(options.seconds / spec.dt_s + 0.5);
   const bool md = options.markdown;
-  const auto row = [&](const std::vector<std::string>& cells) {
-    std::string line = md ? "|" : "";
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (md) {
-        line += fmt::format(" {} |", cells[i]);
-      } else if (i == 0) {
-        line += fmt::format("{:<22}", cells[i]);
-      } else if (i == 1) {
-        line += fmt::format(" {:<12}", cells[i]);
-      } else {
-        line += fmt::format(" {:>15}", cells[i]);
-      }
-    }
-    fmt::print("{}\n", line);
-  };
+  const auto row = [md](const std::vector<std::string>& cells) { PrintRow(cells, md); };
   const std::string conditions = fmt::format(
       "{} s measured after {} s, median of {} run{}, dt 1/60 s, tauwalk on {} thread{}, "
       "DetourCrowd on 1",
@@ -203,13 +250,7 @@ int BenchCommand(const BenchOptions& options) {
       measures.push_back(std::move(detour).value());
     }
     for (const CrowdMeasure& m : measures) {
-      const CrowdQuality& q = m.quality;
-      row({s.name, m.system, Ns(m.median_ns()),
-           fmt::format("{}-{}", Ns(m.min_ns()), Ns(m.max_ns())),
-           fmt::format("{:.0f}", kFrameNs / std::max(m.median_ns(), 1e-9)),
-           fmt::format("{:.2f}", m.setup_s), fmt::format("{:.1f}", m.bytes_per_actor / 1024.0),
-           fmt::format("{}/{}", q.arrived, q.actors), fmt::format("{:.3f}", q.overlaps_per_actor),
-           fmt::format("{:.3f}", q.obstacle_hits_per_actor)});
+      row(MeasureCells(s.name, m));
       if (sweep) {
         const bench::SweepPoint& p = sweep->points[i];
         const std::size_t system = m.system == "tauwalk" ? 0 : 1;
@@ -229,20 +270,7 @@ int BenchCommand(const BenchOptions& options) {
   for (const std::string& n : notes) fmt::print("{}{}\n", md ? "- " : "", n);
   if (!sweep) return kExitOk;
 
-  std::vector<std::string> caption = {
-      fmt::format("Median time per actor-step of each scene (tauwalk bench: {}).", conditions),
-      fmt::format("Crowd grids (scene::CrowdGridScene): starts 1 m apart, 100 m trips (half the "
-                  "side on a smaller square); a crowded square holds fewer than asked for, and "
-                  "each point is at the count made.")};
-  if (!options.no_detour) {
-    caption.push_back(
-        fmt::format("DetourCrowd on tauwalk's navigation mesh, RecastDemo's "
-                    "settings; not run above {} agents (its proximity grid's 16-bit links).",
-                    bench::kDetourCrowdMostAgents));
-  }
-  if (!plot->Commit(bench::GrowthPlotSvg("tauwalk bench --growth: time per actor-step as the crowd "
-                                  "grows",
-                                  caption, sweep->panels))) {
+  if (!CommitGrowthPlot(options, conditions, *sweep, *plot)) {
     PrintError(fmt::format("{}: {}", options.growth.output, plot->error()));
     return kExitFailure;
   }

@@ -84,6 +84,73 @@ void AddRunOptions(CLI::App& run, RunOptions& options) {
       ->excludes(animate);
 }
 
+// The options `tauwalk bench` was given explicitly, whose defaults depend on the others.
+struct BenchFlags {
+  CLI::Option* runs = nullptr;
+  CLI::Option* seconds = nullptr;
+  CLI::Option* growth = nullptr;
+};
+
+BenchFlags AddBenchOptions(CLI::App& bench, BenchOptions& options) {
+  bench.add_option("scenes", options.scenes,
+                    std::string(scene::kCrowdGridGrammar) +
+                        " or scene files (default: the grids of docs/benchmarks.md)");
+  bench.add_option("--steersuite", options.steersuite_dir,
+                    "Also SteerSuite's large cases, from this folder (scenarios/steersuite)")
+      ->check(CLI::ExistingDirectory);
+  BenchFlags flags;
+  flags.runs =
+      bench.add_option("--runs", options.runs, "Runs per scene and system (median reported)")
+          ->check(CLI::Range(1, 100))
+          ->capture_default_str();
+  flags.seconds =
+      bench.add_option("--seconds", options.seconds, "Simulated seconds measured per run")
+          ->check(CLI::Range(0.1, 3600.0))
+          ->capture_default_str();
+  bench.add_option("--threads", options.threads, "tauwalk's threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  bench.add_flag("--no-detour", options.no_detour, "Run tauwalk alone");
+  bench.add_flag("--markdown", options.markdown, "Print a Markdown table");
+  GrowthOptions& growth = options.growth;
+  constexpr const char* kGrowthGroup = "Growth sweep";
+  CLI::Option* growth_out =
+      bench.add_option("--growth", growth.output,
+                        "Sweep actors, boxes and density instead of SCENES, and plot the time per "
+                        "actor-step to this SVG file (--runs and --seconds default to 1)")
+          ->group(kGrowthGroup)
+          ->excludes(bench.get_option("scenes"))
+          ->excludes(bench.get_option("--steersuite"));
+  const auto growth_list = [&](const char* name, auto& values, const char* what) {
+    return bench.add_option(name, values, what)
+        ->group(kGrowthGroup)
+        ->needs(growth_out)
+        ->delimiter(',')
+        ->capture_default_str();
+  };
+  bench.add_option("--growth-crowd", growth.crowd,
+                    "Actors of the reference crowd, on the 200 m square: the boxes and density "
+                    "sweeps' crowd, and the actors sweep's density")
+      ->group(kGrowthGroup)
+      ->needs(growth_out)
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  growth_list("--growth-actors", growth.actors,
+              "Actors of the actors sweep, on squares keeping the reference density")
+      ->check(CLI::Range(1, 1000000));
+  growth_list("--growth-actor-boxes", growth.actor_boxes,
+              "Boxes per 200 m square in the actors sweep, a line each (scaled with the square)")
+      ->check(CLI::Range(0, 1000000));
+  growth_list("--growth-boxes", growth.boxes, "Boxes of the boxes sweep, among the reference crowd")
+      ->check(CLI::Range(0, 1000000));
+  growth_list("--growth-sides", growth.sides,
+              "Sides of the density sweep's squares [m], the reference crowd on each")
+      ->check(CLI::Range(scene::kCrowdGridMinSide, scene::kCrowdGridMaxSide))
+      ->check(kFinite);
+  flags.growth = growth_out;
+  return flags;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app(kDescription, "tauwalk");
   app.set_version_flag("--version", std::string("tauwalk ") + TAUWALK_VERSION);
@@ -134,60 +201,7 @@ int Main(int argc, char** argv) {
   BenchOptions bench_options;
   CLI::App* bench = app.add_subcommand(
       "bench", "Time tauwalk's locomotion layer against DetourCrowd on crowd scenes");
-  bench->add_option("scenes", bench_options.scenes,
-                    std::string(scene::kCrowdGridGrammar) +
-                        " or scene files (default: the grids of docs/benchmarks.md)");
-  bench->add_option("--steersuite", bench_options.steersuite_dir,
-                    "Also SteerSuite's large cases, from this folder (scenarios/steersuite)")
-      ->check(CLI::ExistingDirectory);
-  CLI::Option* runs =
-      bench->add_option("--runs", bench_options.runs, "Runs per scene and system (median reported)")
-          ->check(CLI::Range(1, 100))
-          ->capture_default_str();
-  CLI::Option* seconds =
-      bench->add_option("--seconds", bench_options.seconds, "Simulated seconds measured per run")
-          ->check(CLI::Range(0.1, 3600.0))
-          ->capture_default_str();
-  bench->add_option("--threads", bench_options.threads, "tauwalk's threads")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
-  bench->add_flag("--no-detour", bench_options.no_detour, "Run tauwalk alone");
-  bench->add_flag("--markdown", bench_options.markdown, "Print a Markdown table");
-  GrowthOptions& growth = bench_options.growth;
-  constexpr const char* kGrowthGroup = "Growth sweep";
-  CLI::Option* growth_out =
-      bench->add_option("--growth", growth.output,
-                        "Sweep actors, boxes and density instead of SCENES, and plot the time per "
-                        "actor-step to this SVG file (--runs and --seconds default to 1)")
-          ->group(kGrowthGroup)
-          ->excludes(bench->get_option("scenes"))
-          ->excludes(bench->get_option("--steersuite"));
-  const auto growth_list = [&](const char* name, auto& values, const char* what) {
-    return bench->add_option(name, values, what)
-        ->group(kGrowthGroup)
-        ->needs(growth_out)
-        ->delimiter(',')
-        ->capture_default_str();
-  };
-  bench->add_option("--growth-crowd", growth.crowd,
-                    "Actors of the reference crowd, on the 200 m square: the boxes and density "
-                    "sweeps' crowd, and the actors sweep's density")
-      ->group(kGrowthGroup)
-      ->needs(growth_out)
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  growth_list("--growth-actors", growth.actors,
-              "Actors of the actors sweep, on squares keeping the reference density")
-      ->check(CLI::Range(1, 1000000));
-  growth_list("--growth-actor-boxes", growth.actor_boxes,
-              "Boxes per 200 m square in the actors sweep, a line each (scaled with the square)")
-      ->check(CLI::Range(0, 1000000));
-  growth_list("--growth-boxes", growth.boxes, "Boxes of the boxes sweep, among the reference crowd")
-      ->check(CLI::Range(0, 1000000));
-  growth_list("--growth-sides", growth.sides,
-              "Sides of the density sweep's squares [m], the reference crowd on each")
-      ->check(CLI::Range(scene::kCrowdGridMinSide, scene::kCrowdGridMaxSide))
-      ->check(kFinite);
+  const BenchFlags bench_flags = AddBenchOptions(*bench, bench_options);
 
   try {
     app.parse(argc, argv);
@@ -203,9 +217,9 @@ int Main(int argc, char** argv) {
   if (view->parsed()) return ViewCommand(view_options);
   if (bench->parsed()) {
     // A sweep is many scenes: one short run each unless asked otherwise.
-    if (growth_out->count() > 0) {
-      if (runs->count() == 0) bench_options.runs = 1;
-      if (seconds->count() == 0) bench_options.seconds = 1.0;
+    if (bench_flags.growth->count() > 0) {
+      if (bench_flags.runs->count() == 0) bench_options.runs = 1;
+      if (bench_flags.seconds->count() == 0) bench_options.seconds = 1.0;
     }
     return BenchCommand(bench_options);
   }
