@@ -226,10 +226,11 @@ void Walker::Tick(double t, double dt, const OthersView& others, Workspace& work
 }
 
 void Walker::Perceive(double t, double dt) {
+  const record::RootKey root = RootAtTime(t);
   perception::Eye now;
-  now.position = RootAtTime(t).position;
+  now.position = root.position;
   now.height = body_.eye_height;
-  now.heading = YawToDirection(RootAtTime(t).yaw);
+  now.heading = YawToDirection(root.yaw);
   perception::Eye before = now;
   before.position = RootAtTime(t - dt).position;
   // Perceived through the corridor the feet walk: that gives the depth a crossing step must clear.

@@ -23,7 +23,7 @@ TEST_F(SceneCommandTest, StreetParsesBackWithValidate) {
   EXPECT_EQ(validate.out.rfind("street.json: ok (", 0), 0u) << validate.out;
 }
 
-TEST_F(SceneCommandTest, ACrowdGridIsWrittenAsASceneThatRunsAsTheBenchBuildsIt) {
+TEST_F(SceneCommandTest, ACrowdGridIsWrittenAsTheSameValidSceneEachTime) {
   const CliResult scene = Tauwalk({"scene", "grid-12-3-2-w20-s7"});
   ASSERT_EQ(scene.exit_code, 0) << scene.err;
   const nlohmann::json json = nlohmann::json::parse(scene.out);
