@@ -1,5 +1,5 @@
 tauwalk_module(eval
-  SOURCES metrics.cc animation_metrics.cc steerbench.cc realism.cc
+  SOURCES metrics.cc animation_metrics.cc steerbench.cc realism.cc trajectories.cc
   DEPENDS tauwalk::core tauwalk::scene tauwalk::world tauwalk::record tauwalk::gait tauwalk::animation
           tauwalk::affordance
   PRIVATE_DEPENDS fmt::fmt)

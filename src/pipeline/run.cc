@@ -13,7 +13,9 @@
 #include "tauwalk/io/metrics_json.h"
 #include "tauwalk/io/output_dir.h"
 #include "tauwalk/report/report_html.h"
+#include "tauwalk/eval/trajectories.h"
 #include "tauwalk/io/trace_json.h"
+#include "tauwalk/io/trajectories_csv.h"
 #include "tauwalk/scene/scene_loader.h"
 #include "tauwalk/sim/simulation.h"
 
@@ -114,7 +116,7 @@ Result<RunResult> Run(const scene::SceneDesc& scene, const world::World& world,
   std::vector<io::GltfActor> animated;
   if (posed_count > 0) result.animation.resize(run.actors.size());
   std::vector<std::string> taken = {"trace.json", "metrics.json", "scene.json", "report.html",
-                                    "scene.glb"};
+                                    "scene.glb", "trajectories.csv"};
   for (std::size_t i = 0; i < run.actors.size(); ++i) {
     if (!result.posed[i]) continue;
     const record::ActorRecord& actor = run.actors[i];
@@ -138,6 +140,7 @@ Result<RunResult> Run(const scene::SceneDesc& scene, const world::World& world,
       {"trace.json", io::TraceToJson(world, run, result.metrics)},
       {"metrics.json", io::MetricsToJson(result.metrics, result.animation, &result.steerbench)},
       {"scene.json", WithNewline(scene::SceneToJson(scene))},
+      {"trajectories.csv", io::TrajectoriesToCsv(run, eval::kTrajectoryRateHz)},
       // The time lines start where the actors saw from (--view-range).
       {"report.html",
        report::ReportToHtml(world, run, result.metrics, &result.steerbench, result.realism,

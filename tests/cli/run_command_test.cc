@@ -18,8 +18,9 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // The built-in street has one actor, "walker".
-const std::set<std::string> kOutputFiles = {"metrics.json", "report.html", "scene.glb",
-                                            "scene.json",   "trace.json",  "walker.bvh"};
+const std::set<std::string> kOutputFiles = {"metrics.json", "report.html",      "scene.glb",
+                                            "scene.json",   "trajectories.csv", "trace.json",
+                                            "walker.bvh"};
 
 using RunCommandTest = CliTest;
 
@@ -44,7 +45,8 @@ TEST_F(RunCommandTest, NoAnimationWritesTheLocomotionOnly) {
   const CliResult result = Tauwalk({"run", "-o", "out", "--no-animation", "--quiet"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(Entries(work() / "out"),
-            (std::set<std::string>{"metrics.json", "report.html", "scene.json", "trace.json"}));
+            (std::set<std::string>{"metrics.json", "report.html", "scene.json", "trace.json",
+                                   "trajectories.csv"}));
   const Json metrics = Json::parse(ReadFile(work() / "out" / "metrics.json"));
   EXPECT_FALSE(metrics["actors"][0].contains("animation"));
   EXPECT_TRUE(metrics.contains("steerbench"));
@@ -221,7 +223,7 @@ TEST_F(RunCommandTest, AnimateListPosesAndExportsOnlyThoseActors) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(Entries(work() / "out"),
             (std::set<std::string>{"bob.bvh", "cy.bvh", "dee.bvh", "metrics.json", "report.html",
-                                   "scene.glb", "scene.json", "trace.json"}));
+                                   "scene.glb", "scene.json", "trace.json", "trajectories.csv"}));
   // Every actor walked and is in the trace and the figures; only the posed have posed figures.
   const Json trace = Json::parse(ReadFile(work() / "out" / "trace.json"));
   EXPECT_EQ(trace["actors"].size(), 4u);

@@ -44,8 +44,8 @@ TEST_F(PipelineRunTest, RunsASceneFileToAnOutputFolder) {
 
   EXPECT_EQ(Entries(root_ / "out"),
             (std::set<std::string>{"trace.json", "metrics.json", "scene.json", "report.html",
-                                   "walker.bvh", "scene.glb"}));
-  ASSERT_EQ(run->files.size(), 6u);
+                                   "trajectories.csv", "walker.bvh", "scene.glb"}));
+  ASSERT_EQ(run->files.size(), 7u);
   for (const OutputFileInfo& file : run->files) {
     EXPECT_EQ(fs::path(file.path), fs::absolute(root_ / "out" / file.name).lexically_normal());
     EXPECT_EQ(fs::file_size(file.path), file.bytes) << file.name;
@@ -111,7 +111,8 @@ TEST_F(PipelineRunTest, NoActorPosedWritesNoBvhAndNoGlb) {
   const Result<RunResult> run = RunCan(options);
   ASSERT_TRUE(run.ok());
   EXPECT_EQ(Entries(root_ / "out"),
-            (std::set<std::string>{"trace.json", "metrics.json", "scene.json", "report.html"}));
+            (std::set<std::string>{"trace.json", "metrics.json", "scene.json", "report.html",
+                                   "trajectories.csv"}));
   EXPECT_TRUE(run->animation.empty());
   EXPECT_EQ(run->frames, 0u);
 }

@@ -1,0 +1,33 @@
+#include "tauwalk/eval/trajectories.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tauwalk::eval {
+
+RecordedSpan SpanOf(const record::ActorRecord& actor) {
+  if (actor.root.empty()) return RecordedSpan{};
+  return RecordedSpan{actor.root.front().t, std::max(actor.root.back().t, actor.time_s)};
+}
+
+void ForEachTrajectorySample(const record::RunRecord& run, double rate_hz,
+                             FunctionRef<void(const TrajectorySample&)> sample) {
+  double last_end = -1.0;
+  for (const record::ActorRecord& actor : run.actors) last_end = std::max(last_end, SpanOf(actor).end_s);
+  if (last_end < 0.0 || !(rate_hz > 0.0)) return;
+  const auto frames = static_cast<long long>(std::floor(last_end * rate_hz + 1e-9));
+  for (long long k = 0; k <= frames; ++k) {
+    const double t = static_cast<double>(k) / rate_hz;
+    for (std::size_t i = 0; i < run.actors.size(); ++i) {
+      const record::ActorRecord& actor = run.actors[i];
+      const RecordedSpan span = SpanOf(actor);
+      if (t < span.begin_s - 1e-9 || t > span.end_s + 1e-9) continue;
+      const record::RootKey root = record::RootAt(actor, t);
+      const bool moving = t < actor.root.back().t;
+      sample(TrajectorySample{t, i, root.position,
+                              moving ? Vec2(root.speed * YawToDirection(root.yaw)) : Vec2::Zero()});
+    }
+  }
+}
+
+}  // namespace tauwalk::eval
