@@ -13,6 +13,7 @@
 #include "diagnostics.h"
 #include "exit_codes.h"
 #include "tauwalk/scene/builtin_scenes.h"
+#include "tauwalk/scene/experiment_scenes.h"
 
 namespace tauwalk::cli {
 namespace {
@@ -175,8 +176,9 @@ int Main(int argc, char** argv) {
   CLI::App* scene =
       app.add_subcommand("scene", "Print a built-in scene as tauwalk.scene/1 JSON, to start from");
   scene->add_option("name", scene_name,
-                    "Built-in scene: street, or a crowd grid " +
-                        std::string(scene::kCrowdGridGrammar))
+                    "Built-in scene: street, a crowd grid " +
+                        std::string(scene::kCrowdGridGrammar) + ", or an experiment: " +
+                        std::string(scene::kExperimentGrammar))
       ->required();
 
   RealismOptions realism_options;

@@ -210,6 +210,53 @@ Json SteerBenchJson(const eval::SteerBenchScores& scores) {
   return json;
 }
 
+Json AreaFiguresJson(const eval::AreaFigures& f) {
+  Json json = Json::object();
+  json["density_per_m2"] = Number(f.density_per_m2);
+  json["speed_mps"] = Number(f.speed_mps);
+  json["specific_flow_per_m_s"] = Number(f.specific_flow);
+  return json;
+}
+
+// The crowd's measured figures (eval/crowd_measures.h); the crossing times stay out (they are in
+// trajectories.csv, for whoever wants another window).
+Json CrowdJson(const eval::CrowdMeasures& crowd) {
+  Json lines = Json::array();
+  for (const eval::LineFlow& l : crowd.lines) {
+    Json json = Json::object();
+    json["id"] = l.id;
+    json["length_m"] = Number(l.length_m);
+    json["crossings"] = l.crossings;
+    json["crossings_back"] = l.crossings_back;
+    json["first_s"] = l.times_s.empty() ? Json() : Number(l.times_s.front());
+    json["last_s"] = l.times_s.empty() ? Json() : Number(l.times_s.back());
+    json["flow_per_s"] = Number(l.flow_per_s);
+    json["steady_from_s"] = Number(l.steady_from_s);
+    json["steady_to_s"] = Number(l.steady_to_s);
+    json["steady_flow_per_s"] = Number(l.steady_flow_per_s);
+    json["steady_specific_flow_per_m_s"] = Number(l.steady_specific_flow);
+    lines.push_back(std::move(json));
+  }
+  Json areas = Json::array();
+  for (const eval::AreaMeasure& a : crowd.areas) {
+    Json json = Json::object();
+    json["id"] = a.id;
+    json["area_m2"] = Number(a.area_m2);
+    json["steady_from_s"] = Number(a.steady_from_s);
+    json["steady_to_s"] = Number(a.steady_to_s);
+    json["frames"] = a.frames;
+    json["classic"] = AreaFiguresJson(a.classic);
+    json["voronoi"] = AreaFiguresJson(a.voronoi);
+    areas.push_back(std::move(json));
+  }
+  Json json = Json::object();
+  json["sample_rate_hz"] = Number(crowd.rate_hz);
+  json["steady_share"] = Number(crowd.steady_share);
+  json["lines"] = std::move(lines);
+  json["areas"] = std::move(areas);
+  return json;
+}
+
 Json ActorJson(const eval::ActorMetrics& actor, const eval::AnimationMetrics* animation) {
   Json crossings = Json::array();
   for (const eval::CrossingFigures& crossing : actor.crossings) {
@@ -240,7 +287,8 @@ Json ActorJson(const eval::ActorMetrics& actor, const eval::AnimationMetrics* an
 
 std::string MetricsToJson(const eval::RunMetrics& metrics,
                           const std::vector<std::optional<eval::AnimationMetrics>>& animation,
-                          const eval::SteerBenchScores* steerbench) {
+                          const eval::SteerBenchScores* steerbench,
+                          const eval::CrowdMeasures* crowd) {
   Json actors = Json::array();
   for (std::size_t i = 0; i < metrics.actors.size(); ++i) {
     const bool posed = i < animation.size() && animation[i].has_value();
@@ -257,6 +305,7 @@ std::string MetricsToJson(const eval::RunMetrics& metrics,
   json["clearances_m"] = LeadTrail(metrics.lead_clearance_m, metrics.trail_clearance_m);
   json["actors"] = std::move(actors);
   if (steerbench != nullptr) json["steerbench"] = SteerBenchJson(*steerbench);
+  if (crowd != nullptr) json["crowd"] = CrowdJson(*crowd);
   return internal::Dump(json);
 }
 

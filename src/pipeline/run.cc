@@ -106,6 +106,7 @@ Result<RunResult> Run(const scene::SceneDesc& scene, const world::World& world,
   steerbench_config.max_height_over_leg = options.config.affordance.max_height_over_leg;
   result.steerbench =
       eval::ScoreSteerBench(world, run, eval::RoutesFromScene(scene), steerbench_config);
+  if (!scene.measurements.empty()) result.crowd = eval::MeasureCrowd(run, scene.measurements);
 
   // Full-body animation of the posed actors: one BVH each, and all of them in scene.glb; their
   // figures, measured on the posed joints, go into metrics.json. The others keep their locomotion
@@ -138,7 +139,8 @@ Result<RunResult> Run(const scene::SceneDesc& scene, const world::World& world,
   result.realism = eval::JudgeRealism(result.metrics, result.animation, heights);
   std::vector<io::OutputFile> files = {
       {"trace.json", io::TraceToJson(world, run, result.metrics)},
-      {"metrics.json", io::MetricsToJson(result.metrics, result.animation, &result.steerbench)},
+      {"metrics.json", io::MetricsToJson(result.metrics, result.animation, &result.steerbench,
+                                         result.crowd ? &*result.crowd : nullptr)},
       {"scene.json", WithNewline(scene::SceneToJson(scene))},
       {"trajectories.csv", io::TrajectoriesToCsv(run, eval::kTrajectoryRateHz)},
       // The time lines start where the actors saw from (--view-range).

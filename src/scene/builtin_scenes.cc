@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "scene/name_numbers.h"
 #include "scene/steersuite_placement.h"
 #include "tauwalk/core/number_text.h"
 
@@ -144,14 +145,8 @@ std::optional<CrowdGridSpec> ParseCrowdGridName(std::string_view name) {
     out = static_cast<int>(v);
     return true;
   };
-  // Plain decimals only ("141.4"): from_chars would also take "inf", "1e3" and hexadecimal.
   const auto side = [](std::string_view text, double& out) {
-    if (text.empty() || text.find_first_not_of("0123456789.") != std::string_view::npos) {
-      return false;
-    }
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && end == text.data() + text.size() && out >= kCrowdGridMinSide &&
-           out <= kCrowdGridMaxSide;
+    return ParsePlainDecimal(text, kCrowdGridMinSide, kCrowdGridMaxSide, &out);
   };
   const auto tagged = [&](std::size_t k, char tag) {
     return k < parts.size() && parts[k].starts_with(tag);

@@ -23,7 +23,8 @@ constexpr std::string_view kFormat = "tauwalk.scene/1";
 constexpr std::size_t kMaxQuotedLength = 60;
 
 // The keys each object may have, in the order of DESIGN.md (also the order messages list them).
-constexpr std::array<std::string_view, 4> kTopKeys{"format", "name", "obstacles", "actors"};
+constexpr std::array<std::string_view, 5> kTopKeys{"format", "name", "obstacles", "actors",
+                                                   "measurements"};
 constexpr std::array<std::string_view, 7> kBoxKeys{"id",     "shape",   "center", "size",
                                                    "height", "yaw_deg", "planned"};
 constexpr std::array<std::string_view, 6> kCylinderKeys{"id",     "shape",  "center",
@@ -34,6 +35,9 @@ constexpr std::array<std::string_view, 8> kAnyObstacleKeys{
 constexpr std::array<std::string_view, 11> kActorKeys{
     "id",     "start",      "goal",        "height",         "speed", "waypoints",
     "facing", "start_time", "goal_radius", "leaves_at_goal", "body"};
+constexpr std::array<std::string_view, 2> kMeasurementKeys{"lines", "areas"};
+constexpr std::array<std::string_view, 3> kLineKeys{"id", "from", "to"};
+constexpr std::array<std::string_view, 3> kAreaKeys{"id", "center", "size"};
 
 template <std::size_t N>
 bool Contains(const std::array<std::string_view, N>& keys, std::string_view key) {
@@ -97,6 +101,8 @@ class SceneReader {
         ReadObstacles(value, path, &scene->obstacles);
       } else if (key == "actors") {
         ReadActors(value, path, &scene->actors);
+      } else if (key == "measurements") {
+        ReadMeasurements(value, path, &scene->measurements);
       } else {
         UnknownKey(path, key, KeyList(kTopKeys));
       }
@@ -383,6 +389,90 @@ class SceneReader {
     RequireKey(value, base, "id", "a non-empty string");
     RequireKey(value, base, "start", PairExpectation(PairRule::kPoint));
     RequireKey(value, base, "goal", PairExpectation(PairRule::kPoint));
+  }
+
+  void ReadMeasurements(const Json& value, const std::string& base, Measurements* measurements) {
+    if (!value.is_object()) {
+      WrongType(value, base, "an object with \"lines\" and \"areas\"");
+      return;
+    }
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& key = it.key();
+      const std::string path = base + "/" + PointerToken(key);
+      if (key == "lines") {
+        ReadList(it.value(), path, "an array of measurement lines", &measurements->lines,
+                 [this](const Json& item, const std::string& at, MeasurementLine* line) {
+                   ReadLine(item, at, line);
+                 });
+      } else if (key == "areas") {
+        ReadList(it.value(), path, "an array of measurement areas", &measurements->areas,
+                 [this](const Json& item, const std::string& at, MeasurementArea* area) {
+                   ReadArea(item, at, area);
+                 });
+      } else {
+        UnknownKey(path, key, KeyList(kMeasurementKeys));
+      }
+    }
+  }
+
+  // An array of objects read one by one; placeholders keep indices aligned with the file.
+  template <typename T, typename ReadItem>
+  void ReadList(const Json& value, const std::string& path, std::string_view expected,
+                std::vector<T>* items, ReadItem read_item) {
+    if (!value.is_array()) {
+      WrongType(value, path, expected);
+      return;
+    }
+    items->resize(value.size());
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      read_item(value[i], path + "/" + std::to_string(i), &(*items)[i]);
+    }
+  }
+
+  void ReadLine(const Json& value, const std::string& base, MeasurementLine* line) {
+    if (!value.is_object()) {
+      WrongType(value, base, "a measurement line object (id, from, to)");
+      return;
+    }
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& key = it.key();
+      const std::string path = base + "/" + PointerToken(key);
+      if (key == "id") {
+        ReadString(it.value(), path, "a non-empty string", &line->id);
+      } else if (key == "from") {
+        ReadPair(it.value(), path, PairRule::kPoint, &line->from);
+      } else if (key == "to") {
+        ReadPair(it.value(), path, PairRule::kPoint, &line->to);
+      } else {
+        UnknownKey(path, key, KeyList(kLineKeys));
+      }
+    }
+    RequireKey(value, base, "id", "a non-empty string");
+    RequireKey(value, base, "from", PairExpectation(PairRule::kPoint));
+    RequireKey(value, base, "to", PairExpectation(PairRule::kPoint));
+  }
+
+  void ReadArea(const Json& value, const std::string& base, MeasurementArea* area) {
+    if (!value.is_object()) {
+      WrongType(value, base, "a measurement area object (id, center, size)");
+      return;
+    }
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& key = it.key();
+      const std::string path = base + "/" + PointerToken(key);
+      if (key == "id") {
+        ReadString(it.value(), path, "a non-empty string", &area->id);
+      } else if (key == "center") {
+        ReadPair(it.value(), path, PairRule::kPoint, &area->center);
+      } else if (key == "size") {
+        ReadPair(it.value(), path, PairRule::kSize, &area->size);
+      } else {
+        UnknownKey(path, key, KeyList(kAreaKeys));
+      }
+    }
+    RequireKey(value, base, "id", "a non-empty string");
+    RequireKey(value, base, "center", PairExpectation(PairRule::kPoint));
+    RequireKey(value, base, "size", PairExpectation(PairRule::kSize));
   }
 
   void ReadWaypoints(const Json& value, const std::string& path, std::vector<Vec2>* waypoints) {

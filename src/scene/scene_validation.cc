@@ -46,6 +46,7 @@ class SceneChecker {
     for (std::size_t i = 0; i < scene.actors.size(); ++i) {
       CheckActor(scene, scene.actors[i], i, &first_actor_ids);
     }
+    CheckMeasurements(scene.measurements);
     return std::move(errors_);
   }
 
@@ -169,6 +170,29 @@ class SceneChecker {
       if (value.has_value()) {
         CheckNumber(*value, base + "/body/" + std::string(field.key), field.rule);
       }
+    }
+  }
+
+  // Lines and areas share one set of ids: metrics.json names each figure by it.
+  void CheckMeasurements(const Measurements& measurements) {
+    std::map<std::string, std::string> first_ids;
+    for (std::size_t i = 0; i < measurements.lines.size(); ++i) {
+      const MeasurementLine& line = measurements.lines[i];
+      const std::string base = "/measurements/lines/" + std::to_string(i);
+      CheckId(line.id, base + "/id", "measurement", &first_ids);
+      const bool from_ok = CheckPair(line.from, base + "/from", PairRule::kPoint);
+      if (CheckPair(line.to, base + "/to", PairRule::kPoint) && from_ok && line.from == line.to) {
+        Report(ErrorCode::kInvalidValue, base + "/to",
+               "expected a point other than \"from\" (a line of length > 0), got " +
+                   Literal(line.to, base + "/to"));
+      }
+    }
+    for (std::size_t i = 0; i < measurements.areas.size(); ++i) {
+      const MeasurementArea& area = measurements.areas[i];
+      const std::string base = "/measurements/areas/" + std::to_string(i);
+      CheckId(area.id, base + "/id", "measurement", &first_ids);
+      CheckPair(area.center, base + "/center", PairRule::kPoint);
+      CheckPair(area.size, base + "/size", PairRule::kSize);
     }
   }
 

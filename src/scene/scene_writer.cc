@@ -123,6 +123,22 @@ void WriteActor(const ActorDesc& actor, std::string* out, int depth) {
   object.Close();
 }
 
+void WriteLine(const MeasurementLine& line, std::string* out, int depth) {
+  ObjectWriter object(out, depth);
+  object.Member("id", String(line.id));
+  object.Member("from", Pair(line.from));
+  object.Member("to", Pair(line.to));
+  object.Close();
+}
+
+void WriteArea(const MeasurementArea& area, std::string* out, int depth) {
+  ObjectWriter object(out, depth);
+  object.Member("id", String(area.id));
+  object.Member("center", Pair(area.center));
+  object.Member("size", Pair(area.size));
+  object.Close();
+}
+
 template <typename T, typename WriteFn>
 void WriteArray(const std::vector<T>& items, WriteFn write, ObjectWriter* parent, std::string* out,
                 int depth) {
@@ -152,6 +168,16 @@ std::string SceneToJson(const SceneDesc& scene) {
   WriteArray(scene.obstacles, WriteObstacle, &top, &out, 1);
   top.Open("actors");
   WriteArray(scene.actors, WriteActor, &top, &out, 1);
+  // Only when the scene names some, so that scenes without keep their bytes.
+  if (!scene.measurements.empty()) {
+    top.Open("measurements");
+    ObjectWriter measurements(&out, 1);
+    measurements.Open("lines");
+    WriteArray(scene.measurements.lines, WriteLine, &measurements, &out, 2);
+    measurements.Open("areas");
+    WriteArray(scene.measurements.areas, WriteArea, &measurements, &out, 2);
+    measurements.Close();
+  }
   top.Close();
   out += "\n";
   return out;

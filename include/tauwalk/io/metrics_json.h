@@ -10,6 +10,7 @@
 #include "tauwalk/core/result.h"
 
 #include "tauwalk/eval/animation_metrics.h"
+#include "tauwalk/eval/crowd_measures.h"
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/eval/steerbench.h"
 
@@ -27,9 +28,14 @@ namespace tauwalk::io {
 // `steerbench` (eval::ScoreSteerBench), when given, becomes a top-level "steerbench" object after
 // "actors": how collisions were counted, the composite02 weights, the mean over actors and the
 // scores of each actor. nullptr (the default): no steerbench object, as before.
+//
+// `crowd` (eval::MeasureCrowd, for a scene that names measurement lines or areas), when given,
+// becomes a top-level "crowd" object last: how it was sampled, then per line its flow and per area
+// its classic and Voronoi density and speed (docs/formats.md). nullptr: no crowd object.
 std::string MetricsToJson(const eval::RunMetrics& metrics,
                           const std::vector<std::optional<eval::AnimationMetrics>>& animation = {},
-                          const eval::SteerBenchScores* steerbench = nullptr);
+                          const eval::SteerBenchScores* steerbench = nullptr,
+                          const eval::CrowdMeasures* crowd = nullptr);
 
 // What MetricsFromJson reads back: the figures MetricsToJson wrote.
 struct MetricsDocument {

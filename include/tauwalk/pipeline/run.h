@@ -18,6 +18,7 @@
 #include "tauwalk/animation/pose_synthesis.h"
 #include "tauwalk/core/result.h"
 #include "tauwalk/eval/animation_metrics.h"
+#include "tauwalk/eval/crowd_measures.h"
 #include "tauwalk/eval/metrics.h"
 #include "tauwalk/eval/realism.h"
 #include "tauwalk/eval/steerbench.h"
@@ -78,7 +79,10 @@ struct RunResult {
   std::vector<bool> posed;                  // Per actor (record order): posed and exported.
   std::size_t frames = 0;                   // Frames posed, summed over the posed actors.
   std::vector<OutputFileInfo> files;        // In the order written: trace, metrics, scene,
-                                            // report, the BVHs, scene.glb.
+                                            // trajectories, report, the BVHs, scene.glb.
+  // Flows, densities and speeds where the scene names measurement lines or areas (also in
+  // metrics.json's "crowd"); nothing when it names none.
+  std::optional<eval::CrowdMeasures> crowd;
 };
 
 // The file name an actor's BVH gets: its id with anything but letters, digits, '-', '_' and '.'

@@ -56,10 +56,32 @@ struct ActorDesc {
   BodyOverrides body;
 };
 
+// Where a crowd is measured, as pedestrian experiments are (docs/formats.md, "measurements";
+// eval/crowd_measures.h): flow through lines, density and speed in areas.
+struct MeasurementLine {
+  std::string id;            // Unique among the lines and areas. [non-empty]
+  Vec2 from = Vec2::Zero();  // [m] [world, (x, z)]
+  Vec2 to = Vec2::Zero();    // [m] [world, (x, z)] [!= from]
+  // People are counted crossing it one way: toward `to - from` turned 90 degrees to the left, as
+  // one walking from `from` to `to` sees it (+90 degrees of yaw): a line from [0, -1] to [0, 1]
+  // counts people going +x.
+};
+struct MeasurementArea {
+  std::string id;              // Unique among the lines and areas. [non-empty]
+  Vec2 center = Vec2::Zero();  // [m] [world, (x, z)]
+  Vec2 size = Vec2::Zero();    // Extents along x and z (not rotated). [m] [> 0]
+};
+struct Measurements {
+  std::vector<MeasurementLine> lines;
+  std::vector<MeasurementArea> areas;
+  bool empty() const { return lines.empty() && areas.empty(); }
+};
+
 struct SceneDesc {
   std::string name;
   std::vector<ObstacleDesc> obstacles;
   std::vector<ActorDesc> actors;
+  Measurements measurements;  // Optional; none unless the scene names some.
 };
 
 // The `planned` default of DESIGN.md: both footprint extents at least 1 m.
