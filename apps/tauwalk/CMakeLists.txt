@@ -9,6 +9,8 @@ add_executable(tauwalk_cli
   served_files.cc
   progress_bar.cc
   bench_command.cc
+  experiments_command.cc
+  experiment_plot.cc
   scene_input.cc
   summary.cc
   diagnostics.cc

@@ -100,4 +100,20 @@ inline constexpr const char* kSteerSuiteLargeCases[] = {
 // place at the end; a path that cannot be written is bad input, found before anything runs).
 int BenchCommand(const BenchOptions& options);
 
+struct ExperimentsOptions {
+  bool quick = false;             // A few dozen people per scene, short corridors: seconds.
+  std::vector<std::string> only;  // Experiments ("bottleneck", "rimea-9") or scenes of them.
+  int threads = 1;
+  // Each scene's `tauwalk run` output (no animation) in DIR/<scene>, and the plots in DIR; empty:
+  // nothing written.
+  std::string output_dir;
+  bool markdown = false;
+};
+
+// `tauwalk experiments`: the crowd experiments of docs/crowd-validation.md (bottlenecks, corridors,
+// RiMEA 1, 6, 9, 12, 15), each figure beside the human one with pass or FAIL, then the time each
+// took; with -o, the outputs and the plots (bottleneck-flow.svg, fundamental-diagram.svg). A FAIL
+// is a finding, not an error: the exit code is 0 once everything ran.
+int ExperimentsCommand(const ExperimentsOptions& options);
+
 }  // namespace tauwalk::cli

@@ -205,6 +205,25 @@ int Main(int argc, char** argv) {
       "bench", "Time tauwalk's locomotion layer against DetourCrowd on crowd scenes");
   const BenchFlags bench_flags = AddBenchOptions(*bench, bench_options);
 
+  ExperimentsOptions experiments_options;
+  CLI::App* experiments = app.add_subcommand(
+      "experiments",
+      "Run the crowd experiments (bottlenecks, corridors, RiMEA) and print each figure beside "
+      "people's");
+  experiments->add_flag("--quick", experiments_options.quick,
+                        "Small versions: a few dozen people, short corridors (seconds)");
+  experiments->add_option("--only", experiments_options.only,
+                          "Only these experiments (bottleneck, corridor-1way, corridor-2way, "
+                          "rimea-1, rimea-6, rimea-9, rimea-12, rimea-15) or scenes of them "
+                          "(bottleneck-1.4)")
+      ->delimiter(',');
+  experiments->add_option("--threads", experiments_options.threads, "Threads stepping the actors")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  experiments->add_option("-o,--output", experiments_options.output_dir,
+                          "Keep each scene's output in DIR/<scene> and write the plots to DIR");
+  experiments->add_flag("--markdown", experiments_options.markdown, "Print a Markdown table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -217,6 +236,7 @@ int Main(int argc, char** argv) {
   if (scene->parsed()) return SceneCommand(scene_name);
   if (realism->parsed()) return RealismCommand(realism_options);
   if (view->parsed()) return ViewCommand(view_options);
+  if (experiments->parsed()) return ExperimentsCommand(experiments_options);
   if (bench->parsed()) {
     // A sweep is many scenes: one short run each unless asked otherwise.
     if (bench_flags.growth->count() > 0) {

@@ -152,22 +152,8 @@ std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::str
       2.0 * kMarginPx + panel_w * static_cast<double>(std::max<std::size_t>(panels.size(), 1));
   const double height = plot_top + kPlotHeightPx + kBottomPx + kMarginPx;
 
-  std::string out = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"{}\" width=\"{}\" height=\"{}\" "
-      "viewBox=\"0 0 {} {}\" role=\"img\">\n<title>{}</title>\n",
-      kStyleClass, Fixed(width, 0), Fixed(height, 0), Fixed(width, 0), Fixed(height, 0),
-      Escape(heading));
-  const std::string_view classes[] = {kStyleClass};
-  out += fmt::format("<style>\n{}{}</style>\n", report::chart::ChartStyle(classes), kStyle);
-  out += fmt::format("<rect width=\"{}\" height=\"{}\" fill=\"#fff\"/>\n", Fixed(width, 0),
-                     Fixed(height, 0));
-  out += fmt::format("<text class=\"heading\" x=\"{}\" y=\"{}\">{}</text>\n", Px(kMarginPx),
-                     Px(kMarginPx + kLinePx - 3.0), Escape(heading));
-  for (std::size_t i = 0; i < caption.size(); ++i) {
-    out += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\">{}</text>\n", Px(kMarginPx),
-                       Px(kMarginPx + kLinePx * (2.0 + static_cast<double>(i)) - 3.0),
-                       Escape(caption[i]));
-  }
+  std::string out = report::chart::SvgStart(kStyleClass, width, height, heading, caption, kStyle,
+                                             kMarginPx);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     Chart c;
     c.left = kMarginPx + panel_w * static_cast<double>(i) + kLeftPx;

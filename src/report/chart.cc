@@ -238,4 +238,26 @@ std::string ChartStyle(std::span<const std::string_view> svg_classes) {
          rule(" .heading", "font-weight:bold");
 }
 
+std::string SvgStart(std::string_view svg_class, double width, double height,
+                     std::string_view heading, const std::vector<std::string>& caption,
+                     std::string_view extra_css, double margin_px) {
+  std::string out = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"{}\" width=\"{}\" height=\"{}\" "
+      "viewBox=\"0 0 {} {}\" role=\"img\">\n<title>{}</title>\n",
+      svg_class, Fixed(width, 0), Fixed(height, 0), Fixed(width, 0), Fixed(height, 0),
+      Escape(heading));
+  const std::string_view classes[] = {svg_class};
+  out += fmt::format("<style>\n{}{}</style>\n", ChartStyle(classes), extra_css);
+  out += fmt::format("<rect width=\"{}\" height=\"{}\" fill=\"#fff\"/>\n", Fixed(width, 0),
+                     Fixed(height, 0));
+  out += fmt::format("<text class=\"heading\" x=\"{}\" y=\"{}\">{}</text>\n", Px(margin_px),
+                     Px(margin_px + kLinePx - 3.0), Escape(heading));
+  for (std::size_t i = 0; i < caption.size(); ++i) {
+    out += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\">{}</text>\n", Px(margin_px),
+                       Px(margin_px + kLinePx * (2.0 + static_cast<double>(i)) - 3.0),
+                       Escape(caption[i]));
+  }
+  return out;
+}
+
 }  // namespace tauwalk::report::chart

@@ -402,12 +402,14 @@ class SceneReader {
       if (key == "lines") {
         ReadList(it.value(), path, "an array of measurement lines", &measurements->lines,
                  [this](const Json& item, const std::string& at, MeasurementLine* line) {
-                   ReadLine(item, at, line);
+                   ReadMeasurement(item, at, "line", kLineKeys, &line->id,
+                                   {PairRule::kPoint, &line->from}, {PairRule::kPoint, &line->to});
                  });
       } else if (key == "areas") {
         ReadList(it.value(), path, "an array of measurement areas", &measurements->areas,
                  [this](const Json& item, const std::string& at, MeasurementArea* area) {
-                   ReadArea(item, at, area);
+                   ReadMeasurement(item, at, "area", kAreaKeys, &area->id,
+                                   {PairRule::kPoint, &area->center}, {PairRule::kSize, &area->size});
                  });
       } else {
         UnknownKey(path, key, KeyList(kMeasurementKeys));
@@ -429,50 +431,33 @@ class SceneReader {
     }
   }
 
-  void ReadLine(const Json& value, const std::string& base, MeasurementLine* line) {
+  // A measurement: "id" and two [a, b] pairs, the keys of `keys` in that order.
+  struct PairField {
+    PairRule rule;
+    Vec2* out;
+  };
+  void ReadMeasurement(const Json& value, const std::string& base, std::string_view what,
+                       const std::array<std::string_view, 3>& keys, std::string* id,
+                       PairField first, PairField second) {
     if (!value.is_object()) {
-      WrongType(value, base, "a measurement line object (id, from, to)");
+      WrongType(value, base, "a measurement " + std::string(what) + " object (" + KeyList(keys) + ")");
       return;
     }
     for (auto it = value.begin(); it != value.end(); ++it) {
       const std::string& key = it.key();
       const std::string path = base + "/" + PointerToken(key);
-      if (key == "id") {
-        ReadString(it.value(), path, "a non-empty string", &line->id);
-      } else if (key == "from") {
-        ReadPair(it.value(), path, PairRule::kPoint, &line->from);
-      } else if (key == "to") {
-        ReadPair(it.value(), path, PairRule::kPoint, &line->to);
+      if (key == keys[0]) {
+        ReadString(it.value(), path, "a non-empty string", id);
+      } else if (key == keys[1] || key == keys[2]) {
+        const PairField& field = key == keys[1] ? first : second;
+        ReadPair(it.value(), path, field.rule, field.out);
       } else {
-        UnknownKey(path, key, KeyList(kLineKeys));
+        UnknownKey(path, key, KeyList(keys));
       }
     }
-    RequireKey(value, base, "id", "a non-empty string");
-    RequireKey(value, base, "from", PairExpectation(PairRule::kPoint));
-    RequireKey(value, base, "to", PairExpectation(PairRule::kPoint));
-  }
-
-  void ReadArea(const Json& value, const std::string& base, MeasurementArea* area) {
-    if (!value.is_object()) {
-      WrongType(value, base, "a measurement area object (id, center, size)");
-      return;
-    }
-    for (auto it = value.begin(); it != value.end(); ++it) {
-      const std::string& key = it.key();
-      const std::string path = base + "/" + PointerToken(key);
-      if (key == "id") {
-        ReadString(it.value(), path, "a non-empty string", &area->id);
-      } else if (key == "center") {
-        ReadPair(it.value(), path, PairRule::kPoint, &area->center);
-      } else if (key == "size") {
-        ReadPair(it.value(), path, PairRule::kSize, &area->size);
-      } else {
-        UnknownKey(path, key, KeyList(kAreaKeys));
-      }
-    }
-    RequireKey(value, base, "id", "a non-empty string");
-    RequireKey(value, base, "center", PairExpectation(PairRule::kPoint));
-    RequireKey(value, base, "size", PairExpectation(PairRule::kSize));
+    RequireKey(value, base, keys[0], "a non-empty string");
+    RequireKey(value, base, keys[1], PairExpectation(first.rule));
+    RequireKey(value, base, keys[2], PairExpectation(second.rule));
   }
 
   void ReadWaypoints(const Json& value, const std::string& path, std::vector<Vec2>* waypoints) {

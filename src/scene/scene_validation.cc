@@ -184,7 +184,7 @@ class SceneChecker {
       if (CheckPair(line.to, base + "/to", PairRule::kPoint) && from_ok && line.from == line.to) {
         Report(ErrorCode::kInvalidValue, base + "/to",
                "expected a point other than \"from\" (a line of length > 0), got " +
-                   Literal(line.to, base + "/to"));
+                   FormatPoint(line.to));
       }
     }
     for (std::size_t i = 0; i < measurements.areas.size(); ++i) {

@@ -123,20 +123,20 @@ void WriteActor(const ActorDesc& actor, std::string* out, int depth) {
   object.Close();
 }
 
-void WriteLine(const MeasurementLine& line, std::string* out, int depth) {
+// A measurement: its id and two points or sizes, in the order of the format.
+void WriteMeasurement(std::string* out, int depth, const std::string& id, std::string_view key1,
+                      const Vec2& value1, std::string_view key2, const Vec2& value2) {
   ObjectWriter object(out, depth);
-  object.Member("id", String(line.id));
-  object.Member("from", Pair(line.from));
-  object.Member("to", Pair(line.to));
+  object.Member("id", String(id));
+  object.Member(key1, Pair(value1));
+  object.Member(key2, Pair(value2));
   object.Close();
 }
-
+void WriteLine(const MeasurementLine& line, std::string* out, int depth) {
+  WriteMeasurement(out, depth, line.id, "from", line.from, "to", line.to);
+}
 void WriteArea(const MeasurementArea& area, std::string* out, int depth) {
-  ObjectWriter object(out, depth);
-  object.Member("id", String(area.id));
-  object.Member("center", Pair(area.center));
-  object.Member("size", Pair(area.size));
-  object.Close();
+  WriteMeasurement(out, depth, area.id, "center", area.center, "size", area.size);
 }
 
 template <typename T, typename WriteFn>

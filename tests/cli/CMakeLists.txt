@@ -4,6 +4,7 @@ if(TARGET tauwalk_cli)
     SOURCES cli_runner.cc usage_test.cc run_command_test.cc validate_command_test.cc
             bad_scene_test.cc scene_command_test.cc realism_command_test.cc
             steersuite_command_test.cc view_command_test.cc bench_command_test.cc
+            experiments_command_test.cc
             served_files_test.cc ${PROJECT_SOURCE_DIR}/apps/tauwalk/served_files.cc
             progress_bar_test.cc ${PROJECT_SOURCE_DIR}/apps/tauwalk/progress_bar.cc
             actor_selection_test.cc ${PROJECT_SOURCE_DIR}/apps/tauwalk/actor_selection.cc

@@ -37,6 +37,22 @@ TEST_F(SceneCommandTest, ACrowdGridIsWrittenAsTheSameValidSceneEachTime) {
   EXPECT_EQ(validate.exit_code, 0) << validate.err;
 }
 
+TEST_F(SceneCommandTest, EveryExperimentIsAValidSceneWithItsMeasurements) {
+  for (const char* name : {"bottleneck-1.4", "corridor-1way-2", "corridor-2way-1", "rimea-1",
+                           "rimea-6", "rimea-9", "rimea-9-two-exits", "rimea-12", "rimea-15",
+                           "rimea-15-short", "rimea-15-long"}) {
+    SCOPED_TRACE(name);
+    const CliResult scene = Tauwalk({"scene", name});
+    ASSERT_EQ(scene.exit_code, 0) << scene.err;
+    const nlohmann::json json = nlohmann::json::parse(scene.out);
+    EXPECT_EQ(json["name"], name);
+    EXPECT_FALSE(json["measurements"]["lines"].empty());
+    WriteFile(work() / "experiment.json", scene.out);
+    const CliResult validate = Tauwalk({"validate", "experiment.json"});
+    EXPECT_EQ(validate.exit_code, 0) << validate.err;
+  }
+}
+
 TEST_F(SceneCommandTest, UnknownNameIsUsageError) {
   const CliResult result = Tauwalk({"scene", "moon"});
   EXPECT_EQ(result.exit_code, 2);

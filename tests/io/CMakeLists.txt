@@ -17,3 +17,8 @@ tauwalk_test(io_bvh_test
 tauwalk_test(io_gltf_test
   SOURCES gltf_test.cc
   DEPENDS tauwalk::io tauwalk::world tauwalk::scene TinyGLTF::TinyGLTF)
+
+# trajectories.csv and metrics.json's crowd object from hand-made records.
+tauwalk_test(io_trajectories_test
+  SOURCES trajectories_csv_test.cc
+  DEPENDS tauwalk::io tauwalk::eval nlohmann_json::nlohmann_json)

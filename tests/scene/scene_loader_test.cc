@@ -134,7 +134,7 @@ TEST(ParseScene, RejectsUnknownTopLevelKey) {
   ExpectOneError(
       R"({"format": "tauwalk.scene/1", "actor": [], "actors": [)" + std::string(kWalker) + "]}",
       ErrorCode::kSchema, "/actor",
-      {R"(unknown key "actor" (expected one of: format, name, obstacles, actors))"});
+      {R"(unknown key "actor" (expected one of: format, name, obstacles, actors, measurements))"});
 }
 
 TEST(ParseScene, RejectsUnknownObstacleKey) {

@@ -112,6 +112,20 @@ inline void ExpectSameScene(const scene::SceneDesc& a, const scene::SceneDesc& b
     ExpectSameOptional(p.body.step_time, q.body.step_time, tolerance);
     ExpectSameOptional(p.body.step_width, q.body.step_width, tolerance);
   }
+  ASSERT_EQ(a.measurements.lines.size(), b.measurements.lines.size());
+  for (std::size_t i = 0; i < a.measurements.lines.size(); ++i) {
+    SCOPED_TRACE("measurement line " + std::to_string(i));
+    EXPECT_EQ(a.measurements.lines[i].id, b.measurements.lines[i].id);
+    ExpectSameVec(a.measurements.lines[i].from, b.measurements.lines[i].from, tolerance);
+    ExpectSameVec(a.measurements.lines[i].to, b.measurements.lines[i].to, tolerance);
+  }
+  ASSERT_EQ(a.measurements.areas.size(), b.measurements.areas.size());
+  for (std::size_t i = 0; i < a.measurements.areas.size(); ++i) {
+    SCOPED_TRACE("measurement area " + std::to_string(i));
+    EXPECT_EQ(a.measurements.areas[i].id, b.measurements.areas[i].id);
+    ExpectSameVec(a.measurements.areas[i].center, b.measurements.areas[i].center, tolerance);
+    ExpectSameVec(a.measurements.areas[i].size, b.measurements.areas[i].size, tolerance);
+  }
 }
 
 }  // namespace tauwalk::test_support

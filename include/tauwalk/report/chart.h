@@ -77,4 +77,12 @@ Legend LayOutLegend(const std::vector<std::string>& names, double left, double w
 // the svg's class, so that a page's other rules do not reach them.
 std::string ChartStyle(std::span<const std::string_view> svg_classes);
 
+// The start of a standalone chart SVG `width` x `height` px: the <svg> element of class
+// `svg_class` and its <title> (`heading`), ChartStyle and `extra_css`, a white ground, then
+// `heading` in bold and `caption` a line each below it, `margin_px` from the top left corner. The
+// caller appends the charts and closes the </svg>.
+std::string SvgStart(std::string_view svg_class, double width, double height,
+                     std::string_view heading, const std::vector<std::string>& caption,
+                     std::string_view extra_css, double margin_px);
+
 }  // namespace tauwalk::report::chart
