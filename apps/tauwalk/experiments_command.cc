@@ -139,7 +139,7 @@ std::vector<Row> JudgeBottleneck(const Experiment& e) {
   }
   if (compared > 1) {
     const double mae = error_sum / compared;
-    rows.push_back({"bottleneck", "mean |J - data| over the sweep [1/s]", F(mae),
+    rows.push_back({"bottleneck", "mean abs(J - data) over the sweep [1/s]", F(mae),
                     fmt::format("<= {}", F(ref::kBottleneckMaxMeanError, 1)),
                     Verdict(mae <= ref::kBottleneckMaxMeanError)});
     rows.push_back({"bottleneck", "J grows with b", grows ? "yes" : "no", "yes", Verdict(grows)});

@@ -22,7 +22,7 @@ TEST_F(ExperimentsCommandTest, QuickBottleneckPrintsEachWidthAndTheSweepsCriteri
     EXPECT_EQ(LinesStartingWith(r.out, scene + " ").size(), 1u) << scene << "\n" << r.out;
     EXPECT_EQ(LinesStartingWith(r.out, scene + ": ").size(), 1u) << scene;  // Its timing line.
   }
-  for (const char* criterion : {"J at 1.4 m >= floor", "mean |J - data| over the sweep",
+  for (const char* criterion : {"J at 1.4 m >= floor", "mean abs(J - data) over the sweep",
                                 "J grows with b", "everyone leaves the room"}) {
     EXPECT_NE(r.out.find(criterion), std::string::npos) << criterion;
   }
