@@ -15,6 +15,13 @@ namespace chart = report::chart;
 
 constexpr double kPlotWidthPx = 340.0, kPlotHeightPx = 240.0;
 constexpr double kLeftPx = 60.0, kRightPx = 26.0, kMarginPx = 8.0, kBottomPx = 44.0;
+constexpr chart::PanelSizes kSizes{.plot_width = kPlotWidthPx,
+                                   .plot_height = kPlotHeightPx,
+                                   .left = kLeftPx,
+                                   .right = kRightPx,
+                                   .bottom = kBottomPx,
+                                   .margin = kMarginPx,
+                                   .legend_gap = 6.0};
 constexpr double kPointPx = 3.0;
 constexpr double kTopShare = 1.08;  // Axes reach this far above the largest value.
 constexpr std::string_view kStyleClass = "experiments";
@@ -91,27 +98,18 @@ void AppendPanel(std::string& out, const PlotPanel& panel, const chart::Chart& c
 
 std::string ExperimentPlotSvg(const std::string& heading, const std::vector<std::string>& caption,
                               const std::vector<PlotPanel>& panels) {
-  std::vector<chart::Legend> legends;
-  int legend_rows = 1;
+  std::vector<std::vector<std::string>> legend_names;
   for (const PlotPanel& panel : panels) {
-    std::vector<std::string> names;
+    std::vector<std::string>& names = legend_names.emplace_back();
     for (const PlotSeries& s : panel.series) names.push_back(s.name);
-    legends.push_back(chart::LayOutLegend(names, 0.0, kPlotWidthPx));
-    legend_rows = std::max(legend_rows, legends.back().rows);
   }
-  const double title_y = kMarginPx + chart::kLinePx * (2.0 + static_cast<double>(caption.size()));
-  const double legend_y = title_y + chart::kLinePx + 6.0;
-  const double plot_top = legend_y + chart::kLinePx * (legend_rows - 1) + 14.0;
-  const double panel_w = kLeftPx + kPlotWidthPx + kRightPx;
-  const double width =
-      2.0 * kMarginPx + panel_w * static_cast<double>(std::max<std::size_t>(panels.size(), 1));
-  const double height = plot_top + kPlotHeightPx + kBottomPx + kMarginPx;
-  std::string out = report::chart::SvgStart(kStyleClass, width, height, heading, caption, kStyle,
-                                             kMarginPx);
+  const chart::PanelLayout layout = chart::LayOutPanels(kSizes, legend_names, caption.size());
+  std::string out = report::chart::SvgStart(kStyleClass, layout.width, layout.height, heading,
+                                             caption, kStyle, kMarginPx);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     chart::Chart c;
-    c.left = kMarginPx + panel_w * static_cast<double>(i) + kLeftPx;
-    c.top = plot_top;
+    c.left = layout.PlotLeft(i, kSizes);
+    c.top = layout.plot_top;
     c.width = kPlotWidthPx;
     c.height = kPlotHeightPx;
     const auto [x1, x_step] = Axis(panels[i], [](const PlotPoint& p) { return p.x; });
@@ -121,7 +119,8 @@ std::string ExperimentPlotSvg(const std::string& heading, const std::vector<std:
     c.y0 = 0.0;
     c.y1 = y1;
     out += "<g class=\"panel\">\n";
-    AppendPanel(out, panels[i], c, title_y, legend_y + 4.0, legends[i], x_step, y_step);
+    AppendPanel(out, panels[i], c, layout.title_y, layout.legend_y + 4.0, layout.legends[i],
+                x_step, y_step);
     out += "</g>\n";
   }
   out += "</svg>\n";

@@ -26,6 +26,13 @@ constexpr double kPlotWidthPx = 300.0, kPlotHeightPx = 220.0;
 constexpr double kLeftPx = 60.0, kRightPx = 26.0;
 constexpr double kMarginPx = 8.0;   // Around the whole.
 constexpr double kBottomPx = 44.0;  // Tick labels and the axis title under a plot.
+constexpr report::chart::PanelSizes kSizes{.plot_width = kPlotWidthPx,
+                                           .plot_height = kPlotHeightPx,
+                                           .left = kLeftPx,
+                                           .right = kRightPx,
+                                           .bottom = kBottomPx,
+                                           .margin = kMarginPx,
+                                           .legend_gap = 2.0};
 constexpr double kPointPx = 3.0;    // A point's radius.
 constexpr double kPadShare = 0.05;  // Of an x range, kept free either side of the points.
 constexpr double kTopShare = 1.08;  // The time axis reaches this far above the slowest point.
@@ -136,37 +143,28 @@ std::string GrowthPlotSvg(const std::string& heading, const std::vector<std::str
   const double y_step = report::chart::NiceStep(y_top, 5);
   const double y1 = std::ceil(y_top / y_step - 1e-9) * y_step;
 
-  std::vector<Legend> legends;
-  int legend_rows = 1;
+  std::vector<std::vector<std::string>> legend_names;
   for (const GrowthPanel& panel : panels) {
-    std::vector<std::string> names;
+    std::vector<std::string>& names = legend_names.emplace_back();
     for (const GrowthSeries& s : panel.series) names.push_back(s.name);
-    legends.push_back(report::chart::LayOutLegend(names, 0.0, kPlotWidthPx));
-    legend_rows = std::max(legend_rows, legends.back().rows);
   }
-  const double title_y = kMarginPx + kLinePx * (2.0 + static_cast<double>(caption.size()));
-  const double legend_y = title_y + kLinePx + 2.0;
-  const double plot_top = legend_y + kLinePx * (legend_rows - 1) + 14.0;
-  const double panel_w = kLeftPx + kPlotWidthPx + kRightPx;
-  const double width =
-      2.0 * kMarginPx + panel_w * static_cast<double>(std::max<std::size_t>(panels.size(), 1));
-  const double height = plot_top + kPlotHeightPx + kBottomPx + kMarginPx;
-
-  std::string out = report::chart::SvgStart(kStyleClass, width, height, heading, caption, kStyle,
-                                             kMarginPx);
+  const report::chart::PanelLayout layout =
+      report::chart::LayOutPanels(kSizes, legend_names, caption.size());
+  std::string out = report::chart::SvgStart(kStyleClass, layout.width, layout.height, heading,
+                                             caption, kStyle, kMarginPx);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     Chart c;
-    c.left = kMarginPx + panel_w * static_cast<double>(i) + kLeftPx;
-    c.top = plot_top;
+    c.left = layout.PlotLeft(i, kSizes);
+    c.top = layout.plot_top;
     c.width = kPlotWidthPx;
     c.height = kPlotHeightPx;
     std::tie(c.x0, c.x1) = XRange(panels[i], LogX(panels[i]));
     c.y0 = 0.0;
     c.y1 = y1;
-    Legend legend = legends[i];
+    Legend legend = layout.legends[i];
     for (Legend::Entry& e : legend.at) e.x += c.left;
     out += "<g class=\"panel\">\n";
-    AppendPanel(out, panels[i], c, title_y, legend_y + 4.0, legend, y_step);
+    AppendPanel(out, panels[i], c, layout.title_y, layout.legend_y + 4.0, legend, y_step);
     out += "</g>\n";
   }
   out += "</svg>\n";

@@ -222,6 +222,26 @@ Legend LayOutLegend(const std::vector<std::string>& names, double left, double w
   return legend;
 }
 
+PanelLayout LayOutPanels(const PanelSizes& sizes,
+                         const std::vector<std::vector<std::string>>& legend_names,
+                         std::size_t caption_lines) {
+  PanelLayout layout;
+  int legend_rows = 1;
+  for (const std::vector<std::string>& names : legend_names) {
+    layout.legends.push_back(LayOutLegend(names, 0.0, sizes.plot_width));
+    legend_rows = std::max(legend_rows, layout.legends.back().rows);
+  }
+  layout.title_y = sizes.margin + kLinePx * (2.0 + static_cast<double>(caption_lines));
+  layout.legend_y = layout.title_y + kLinePx + sizes.legend_gap;
+  layout.plot_top = layout.legend_y + kLinePx * (legend_rows - 1) + 14.0;
+  layout.panel_width = sizes.left + sizes.plot_width + sizes.right;
+  layout.width = 2.0 * sizes.margin +
+                 layout.panel_width *
+                     static_cast<double>(std::max<std::size_t>(legend_names.size(), 1));
+  layout.height = layout.plot_top + sizes.plot_height + sizes.bottom + sizes.margin;
+  return layout;
+}
+
 std::string ChartStyle(std::span<const std::string_view> svg_classes) {
   // One rule per selector suffix, over every class: ".a x,.b x{...}".
   const auto rule = [&](std::string_view suffix, std::string_view declarations) {

@@ -72,6 +72,37 @@ struct Legend {
 };
 Legend LayOutLegend(const std::vector<std::string>& names, double left, double width);
 
+// Plots side by side under one heading and caption, each with its legend above it.
+struct PanelSizes {
+  double plot_width = 0.0;   // [px]
+  double plot_height = 0.0;  // [px]
+  double left = 0.0;         // Left of a plot: tick labels and the axis title. [px]
+  double right = 0.0;        // [px]
+  double bottom = 0.0;       // Under a plot: tick labels and the axis title. [px]
+  double margin = 0.0;       // Around the whole. [px]
+  double legend_gap = 0.0;   // Between a panel's title line and its legend. [px]
+};
+// Where everything of such a figure goes.
+struct PanelLayout {
+  std::vector<Legend> legends;  // Per panel, from x = 0 (add the panel's left).
+  double title_y = 0.0;         // The panels' titles' baseline. [px]
+  double legend_y = 0.0;        // The first legend row's. [px]
+  double plot_top = 0.0;        // [px]
+  double panel_width = 0.0;     // One panel with its left and right. [px]
+  double width = 0.0;           // The whole figure. [px]
+  double height = 0.0;          // [px]
+  // The left edge of panel i's plot. [px]
+  double PlotLeft(std::size_t i, const PanelSizes& sizes) const {
+    return sizes.margin + panel_width * static_cast<double>(i) + sizes.left;
+  }
+};
+// Lays out panels whose legends name `legend_names` (one list per panel) under a heading and
+// `caption_lines` lines of caption: the legends wrap at the plot's width, and every panel's plot
+// starts below the tallest legend.
+PanelLayout LayOutPanels(const PanelSizes& sizes,
+                         const std::vector<std::vector<std::string>>& legend_names,
+                         std::size_t caption_lines);
+
 // CSS for the charts drawn in an <svg class="NAME"> for each of `svg_classes`: white ground, a
 // thin grey frame, the 11 px font, the "axis", "tick" and "heading" classes. Every rule starts with
 // the svg's class, so that a page's other rules do not reach them.
