@@ -151,6 +151,7 @@ steering::Neighbour Walker::View(double t) const {
   // or leaves the scene for the others if it is to (ActorDesc::leaves_at_goal).
   if (m_.phase == Phase::kStanding) {
     n.position = desc_.start;
+    n.facing = YawToDirection(record_.stance_yaw);
     // About to set off: its first step, half a step on toward its way in a step's time.
     const Vec2 way_on = route_.WayOn(desc_.start);
     if (t >= desc_.start_time && way_on.norm() > 1e-6) {
@@ -166,6 +167,7 @@ steering::Neighbour Walker::View(double t) const {
   }
   const record::RootKey root = RootAtTime(t);
   n.position = root.position;
+  n.facing = YawToDirection(root.yaw);
   // The mean velocity over what is left of the step under way: where the step will take it.
   const double left = m_.root.from.t + m_.segment_duration - t;
   if (left > 1e-3) {
@@ -185,9 +187,13 @@ steering::Neighbour Walker::View(double t) const {
   if (m_.phase == Phase::kClosingStep || m_.phase == Phase::kWaiting) {
     n.stopping[1] = steering::Leg{Vec2::Zero(), step_left};
   } else {
-    // The closing step carries the pelvis on over the half step the leading foot is ahead.
-    const double closing_speed = kLandingReachSteps * body_.step_length / body_.step_time;
-    n.stopping[1] = steering::Leg{closing_speed * YawToDirection(m_.segment_end_yaw),
+    // The closing step carries the pelvis on over what the leading foot lands ahead of it.
+    const Vec2 end_heading = YawToDirection(m_.segment_end_yaw);
+    const double lead = record_.footsteps.empty()
+                            ? kLandingReachSteps * body_.step_length
+                            : (record_.footsteps.back().to - m_.segment_end_position).dot(end_heading);
+    const double closing_speed = std::max(lead, 0.0) / body_.step_time;
+    n.stopping[1] = steering::Leg{closing_speed * end_heading,
                                   step_left + body_.step_time};
   }
   n.heading_on = n.stopping;

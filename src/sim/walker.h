@@ -156,10 +156,10 @@ class Walker {
   // and its footstep.
   void PlanNextStep(double t);
   struct Heading;
-  Heading ChooseHeading(const record::RootKey& root);
+  Heading ChooseHeading(const record::RootKey& root, double crowding);
   // The step among the others; false when the walker stands waiting instead.
   bool StepAmongOthers(double t, const record::RootKey& root, Heading& h);
-  // The others weighed for the coming step, into work_->neighbours.
+  // The others weighed for the coming step, added to work_->neighbours.
   void GatherNeighbours(const record::RootKey& root);
   // Lets go what is walked around and no longer in the way, and what both feet are past.
   void LetGoPassedObstacles(const record::RootKey& root, const Heading& h);
@@ -170,6 +170,8 @@ class Walker {
     double speed = 0.0;              // Of the pelvis. [m/s]
     bool explicit_landing = false;   // The foot lands `land_along` ahead of the pelvis now.
     double land_along = 0.0;         // [m]
+    // Otherwise it lands this far ahead of where the pelvis ends the step. [m]
+    double reach = 0.0;
   };
   Stride ChooseStride(double t, const record::RootKey& root, const Heading& h, double foot_along);
   // Starts the coming step: its root segment and its footstep.

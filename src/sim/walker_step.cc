@@ -6,6 +6,11 @@
 #include <span>
 
 #include "sim/walker.h"
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+// DEBUG
+namespace tauwalk::steering { extern thread_local bool g_debug; }
 #include "tauwalk/gait/swing.h"
 
 namespace tauwalk::sim {
@@ -35,6 +40,7 @@ struct Walker::Heading {
   // No clear way on: the feet close together (a stop, or a turn on the spot).
   bool blocked = false;
   double speed_fraction = 1.0;  // Of the walker's speed, for the others around.
+  double crowding = 0.0;        // How crowded it is around (steering::Crowding).
 };
 
 void Walker::PlanNextStep(double t) {
@@ -47,7 +53,9 @@ void Walker::PlanNextStep(double t) {
     return;
   }
   route_.PassCorners(root.position, config_.steering.waypoint_radius_m);
-  Heading h = ChooseHeading(root);
+  work_->neighbours.clear();
+  if (m_.phase == Phase::kWalking) GatherNeighbours(root);
+  Heading h = ChooseHeading(root, steering::Crowding(root.position, work_->neighbours, config_.social));
   // Other walkers: the step turns or shortens to keep clear of them, unless a crossing is being
   // timed (its steps are fixed by the obstacle) or the walk is starting or ending.
   if (m_.phase == Phase::kWalking && !h.blocked && verdicts_.to_step_over().empty() &&
@@ -58,13 +66,21 @@ void Walker::PlanNextStep(double t) {
     const double full = DegToRad(config_.steering.max_turn_per_step_deg);
     h.speed_fraction = std::min(h.speed_fraction,
                                 1.0 - kTurnSlowing * std::pow(std::min(turn / full, 1.0), 2.0));
-    if (h.turn_on_the_spot) h.speed_fraction = config_.social.min_speed_fraction;
+    if (h.turn_on_the_spot) {
+      h.speed_fraction = std::min(h.speed_fraction, config_.social.min_speed_fraction);
+    }
+  }
+  if (const char* dbg = std::getenv("TW_DEBUG"); dbg && desc_.id == dbg) {
+    std::fprintf(stderr, "t=%.2f pos=(%.2f,%.2f) phase=%d blocked=%d head=(%.2f,%.2f) frac=%.2f tgt=(%.2f,%.2f) ff=%d\n", t,
+                 root.position.x(), root.position.y(), int(m_.phase), int(h.blocked), h.heading.x(), h.heading.y(),
+                 h.speed_fraction, h.to_target.x(), h.to_target.y(), m_.footfalls);
   }
   CommitStep(t, root, h);
 }
 
-Walker::Heading Walker::ChooseHeading(const record::RootKey& root) {
+Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowding) {
   Heading h;
+  h.crowding = crowding;
   h.current = YawToDirection(root.yaw);
   h.heading = h.current;
   h.to_target = route_.Target(root.position) - root.position;
@@ -86,13 +102,14 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root) {
   const double off_way = way.norm() > 1e-6 ? WrapAngle(DirectionToYaw(way) - root.yaw) : 0.0;
   if (m_.phase == Phase::kWalking && m_.footfalls == 0 && std::abs(off_way) > most) {
     h.blocked = true;
+    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP1 %.2f %.2f\n", root.position.x(), root.position.y());
     m_.wait_after_closing = true;
     h.heading = YawToDirection(root.yaw + std::clamp(off_way, -most, most));
   }
   // Around what is walked around. With no clear way on, the walker stops where it is (feet
   // together) rather than walk into it; the run ends for it as blocked. Planned routes around
   // such things are the route planner's job, not this reactive layer's.
-  steering::SteeringConfig steer = config_.steering;
+  steering::SteeringConfig steer = steering::InCrowd(config_.steering, h.crowding);
   steer.max_turn_per_step_deg = h.max_turn_deg;
   if (m_.phase == Phase::kWalking && !h.blocked && h.to_target.norm() > 1e-6) {
     bool clear = true;
@@ -102,6 +119,7 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root) {
                                         &clear, &steering_.detour_side);
     if (!clear && (m_.footfalls > 0 || m_.restarts > 0)) {
       h.blocked = true;
+    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP2 %.2f %.2f\n", root.position.x(), root.position.y());
       h.heading = h.current;
     }
   }
@@ -112,7 +130,7 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root) {
   if (m_.phase == Phase::kWalking && !h.blocked && setup_.routed) {
     // Two steps on, and the closing step that may have to follow: a turn of at most a step's
     // limit each step starts early enough to round a corner of what the route passed close by.
-    steering::SteeringConfig route = setup_.along_route;
+    steering::SteeringConfig route = steering::InCrowd(setup_.along_route, h.crowding);
     route.max_turn_per_step_deg = h.max_turn_deg;
     const std::optional<Vec2> kept = steering::KeepClearOfPlanned(
         world_, root.position, h.current, h.heading, (2.0 + kLandingReachSteps) * body_.step_length,
@@ -123,6 +141,7 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root) {
       // Walking on would meet a wall (turned away from the route for others, say): stand, and
       // turn on the spot to where the way goes on.
       h.blocked = true;
+    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP3 %.2f %.2f\n", root.position.x(), root.position.y());
       m_.wait_after_closing = true;
       h.heading = h.current;
     }
@@ -158,8 +177,8 @@ void Walker::LetGoPassedObstacles(const record::RootKey& root, const Heading& h)
 }
 
 bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) {
-  GatherNeighbours(root);
   steering::StepAmongOthersInput in;
+  in.self.crowding = h.crowding;
   in.self.position = root.position;
   in.self.facing = YawToDirection(root.yaw);
   in.self.speed = body_.speed;
@@ -201,16 +220,24 @@ bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) 
       std::erase_if(unplanned, [&](ObstacleId id) { return world_.obstacle(id).planned; });
     }
   }
+  const steering::SteeringConfig around = steering::InCrowd(config_.steering, h.crowding);
+  const steering::SteeringConfig along_route = steering::InCrowd(setup_.along_route, h.crowding);
   const auto path_clear = [&](const Vec2& direction) {
     return steering::PathIsClear(world_, unplanned, root.position, direction, look_ahead, body_,
-                                 config_.steering) &&
+                                 around) &&
            steering::PathIsClear(world_, planned, root.position, direction, look_ahead, body_,
-                                 setup_.along_route);
+                                 along_route);
   };
+  { const char* dbg = std::getenv("TW_DEBUG"); steering::g_debug = dbg && desc_.id == dbg; }
   const steering::OthersStep step = steering::StepAmongOthers(steering_, in, work_->neighbours,
                                                               config_.social, path_clear);
   if (step.took_way_out) m_.off_route = true;
+  if (const char* dbg = std::getenv("TW_DEBUG"); dbg && desc_.id == dbg) {
+    std::fprintf(stderr, "t=%.2f others action=%d n=%zu head=(%.2f,%.2f) frac=%.2f wayout=%d\n", t, int(step.action),
+                 work_->neighbours.size(), step.heading.x(), step.heading.y(), step.speed_fraction, int(step.took_way_out));
+  }
   if (step.action == steering::OthersAction::kWait) {
+    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "WAIT %.2f %.2f\n", root.position.x(), root.position.y());
     Wait(t, root);
     return false;
   }
@@ -218,6 +245,7 @@ bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) 
   h.speed_fraction = step.speed_fraction;
   if (step.action == steering::OthersAction::kStop) {
     h.blocked = true;
+    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP4 %.2f %.2f\n", root.position.x(), root.position.y());
     m_.wait_after_closing = true;
   }
   return true;
@@ -227,7 +255,6 @@ void Walker::GatherNeighbours(const record::RootKey& root) {
   std::vector<steering::Neighbour>& neighbours = work_->neighbours;
   std::vector<std::uint32_t>& near_ids = work_->near_ids;
   const std::span<const steering::Neighbour> crowd = others_->crowd;
-  neighbours.clear();
   others_->grid->Within(root.position, config_.social.neighbour_range_m, near_ids);
   const auto self = static_cast<std::uint32_t>(others_->self);
   std::erase_if(near_ids, [&](std::uint32_t i) { return i == self; });
@@ -265,6 +292,7 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
   const double v = body_.speed;
   Stride stride;
   stride.speed = v;
+  stride.reach = reach;
   double step_length = nominal;  // Along `heading`, from the planted foot. [m]
 
   const Vec2& destination = route_.destination();
@@ -297,15 +325,24 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
     stride.speed = std::max(0.0, goal_along - reach) / stride.duration;
   } else if (m_.footfalls == 0) {
     // Gait initiation: the pelvis starts from rest and covers what is left of the first step after
-    // the reach, so the first foot lands one normal step ahead of the stance.
-    stride.duration = body_.step_time;
-    stride.speed = (nominal - reach) / stride.duration;
+    // the reach, so the first foot lands one step ahead of the stance: a normal one, or among
+    // others one as short as the pace they leave room for (at the walk ratio, below).
+    if (h.speed_fraction < 1.0) {
+      stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
+      const double first_step = h.speed_fraction * v * stride.duration;
+      stride.reach = kLandingReachSteps * first_step;
+      stride.speed = (first_step - stride.reach) / stride.duration;
+    } else {
+      stride.duration = body_.step_time;
+      stride.speed = (nominal - reach) / stride.duration;
+    }
   } else if (h.speed_fraction < 1.0) {
     // Slower for another walker: a shorter step at the body's walk ratio (step length grows with
-    // the square root of speed, body.h).
+    // the square root of speed, body.h), its foot landing half of it ahead of the pelvis.
     stride.speed = h.speed_fraction * v;
-    step_length = nominal * std::sqrt(h.speed_fraction);
-    stride.duration = step_length / stride.speed;
+    stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
+    step_length = stride.speed * stride.duration;
+    stride.reach = kLandingReachSteps * step_length;
   } else {
     gait::StepStart start;
     start.eye_before = RootAtTime(t - config_.dt_s).position;
@@ -335,8 +372,6 @@ void Walker::CommitStep(double t, record::RootKey root, const Heading& h) {
   const double foot_along = (planted - root.position).dot(heading);
   const Stride stride = ChooseStride(t, root, h, foot_along);
   const double duration = stride.duration;
-  const double reach = kLandingReachSteps * body_.step_length;
-
   if (m_.phase != Phase::kClosingStep) steering_.WalkOn();  // Walking on: the wait is over.
   root.speed = stride.speed;
   SetSegment(root, yaw, duration);
@@ -355,7 +390,7 @@ void Walker::CommitStep(double t, record::RootKey root, const Heading& h) {
   if (stride.explicit_landing) {
     step.to = root.position + stride.land_along * heading + lateral;
   } else {
-    step.to = m_.segment_end_position + reach * end_heading + lateral;
+    step.to = m_.segment_end_position + stride.reach * end_heading + lateral;
   }
   step.to_yaw = yaw;
   step.land_s = t + duration;

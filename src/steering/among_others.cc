@@ -32,7 +32,10 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   // Stood too long with no step safe toward the goal (others standing around it, as in a knot
   // where each waits for the next): any safe way will do, turning on the spot to take it; the
   // route is planned again from where it leads.
-  if (social.stop && walker.standing && state.waiting_since_s >= 0.0 &&
+  // Packed in a crowd, people wait for the one ahead to move on: there is no other way out.
+  const bool packed = walker.self.crowding >= config.dense_crowding;
+  if (packed) state.way_out.reset();
+  if (!packed && social.stop && walker.standing && state.waiting_since_s >= 0.0 &&
       walker.t_s - state.waiting_since_s >= kWayOutAfterS) {
     const SocialChoice way_out = choose(walker.heading, true);
     if (!way_out.stop) {

@@ -1,11 +1,16 @@
 #include "tauwalk/steering/social.h"
 
+#include "tauwalk/body/body.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
+#include <cstdio>
+#include <cstdlib>
 namespace tauwalk::steering {
+thread_local bool g_debug = false;  // DEBUG
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -25,6 +30,43 @@ constexpr std::array<double, 22> kTurnsDeg = {0,  -5,   5,   -10,  10,  -15, 15,
 constexpr std::array<double, 4> kSpeedSteps = {1.0, 0.8, 0.6, 0.0};  // 0: the slowest allowed
 
 }  // namespace
+
+double LocalDensity(const Vec2& position, std::span<const Neighbour> neighbours) {
+  int near = 1;
+  for (const Neighbour& n : neighbours) {
+    if (n.present && (n.position - position).squaredNorm() <= kDensityRadiusM * kDensityRadiusM) {
+      ++near;
+    }
+  }
+  return near / (kPi * kDensityRadiusM * kDensityRadiusM);
+}
+
+double CrowdingAt(double density, const SocialConfig& config) {
+  const double span = config.crowd_density_high - config.crowd_density_low;
+  if (span <= 0.0) return density >= config.crowd_density_high ? 1.0 : 0.0;
+  return std::clamp((density - config.crowd_density_low) / span, 0.0, 1.0);
+}
+
+double Crowding(const Vec2& position, std::span<const Neighbour> neighbours,
+                const SocialConfig& config) {
+  return CrowdingAt(LocalDensity(position, neighbours), config);
+}
+
+double FreeDistanceAhead(const Vec2& position, const Vec2& direction, double radius,
+                         std::span<const Neighbour> neighbours) {
+  double free = kInfinity;
+  for (const Neighbour& n : neighbours) {
+    if (!n.present) continue;
+    const Vec2 p = n.position - position;
+    const double along = p.dot(direction);
+    if (along <= 0.0) continue;  // Behind, or beside.
+    const double reach = radius + n.radius;
+    const double lateral2 = p.squaredNorm() - along * along;
+    if (lateral2 >= reach * reach) continue;  // Off to one side of the way.
+    free = std::min(free, std::max(0.0, along - std::sqrt(reach * reach - lateral2)));
+  }
+  return free;
+}
 
 double TimeToCollision(const Vec2& p, const Vec2& v, double radius) {
   const double c = p.squaredNorm() - radius * radius;
@@ -74,6 +116,114 @@ double InteractionEnergy(double tau_s, const SocialConfig& config) {
   return config.energy_k / (tau * tau) * std::exp(-tau / config.tau0_s);
 }
 
+namespace {
+
+// A body's depth (chest to back, with the arms' swing) over its shoulder width. [ratio]
+constexpr double kBodyDepthOverWidth = 0.6;
+// Paces a walker packed in a crowd tries for a heading, fastest first. [fraction]
+constexpr std::array<double, 8> kCrowdPaces = {1.0, 0.85, 0.7, 0.55, 0.4, 0.3, 0.2, 0.1};
+
+// Where a neighbour would stand should it stop as soon as it can (Neighbour::stopping). [m]
+Vec2 StopPoint(const Neighbour& n) {
+  Vec2 at = n.position;
+  double from = 0.0;
+  for (const Leg& leg : n.stopping) {
+    if (!std::isfinite(leg.until_s) || leg.until_s <= from) continue;
+    at += leg.velocity * (leg.until_s - from);
+    from = leg.until_s;
+  }
+  return at;
+}
+
+// How far a walker can walk along `direction` before touching the body of a neighbour at `q`;
+// infinity when that body is not in the way. [m]
+double RoomTo(const Vec2& position, const Vec2& direction, double radius, const Vec2& q,
+              double other_radius) {
+  const Vec2 p = q - position;
+  const double along = p.dot(direction);
+  if (along <= 0.0) return std::numeric_limits<double>::infinity();
+  const double reach = radius + other_radius;
+  const double lateral2 = p.squaredNorm() - along * along;
+  if (lateral2 >= reach * reach) return std::numeric_limits<double>::infinity();
+  // Bodies are shallower than they are wide: one behind the other they come closer than side by
+  // side (the ellipse of the two bodies' outlines, kBodyDepthOverWidth).
+  const double depth = kBodyDepthOverWidth * reach;
+  return std::max(0.0, along - depth * std::sqrt(1.0 - lateral2 / (reach * reach)));
+}
+
+// The room ahead of a walker along a heading.
+struct Room {
+  double now = std::numeric_limits<double>::infinity();  // To the others where they are. [m]
+  // To where they would stand, should they stop as soon as they can. [m]
+  double stopped = std::numeric_limits<double>::infinity();
+};
+
+Room RoomAhead(const Vec2& position, const Vec2& direction, double radius,
+               std::span<const Neighbour> neighbours) {
+  Room room;
+  for (const Neighbour& n : neighbours) {
+    if (!n.present) continue;
+    // Two side by side who both head a little toward each other each have the other ahead: the
+    // one further on goes first, the other waits behind it (for the one ahead, the other is
+    // behind). Not so for two who meet face to face.
+    const Vec2 now = n.position - position;
+    if (n.facing.dot(direction) > 0.0 && -now.dot(n.facing) > now.dot(direction)) continue;
+    const double to_now = RoomTo(position, direction, radius, n.position, n.radius);
+    room.now = std::min(room.now, to_now);
+    room.stopped = std::min(room.stopped, RoomTo(position, direction, radius, StopPoint(n), n.radius));
+  }
+  return room;
+}
+
+}  // namespace
+
+SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
+                             double max_turn_rad, const SocialConfig& config,
+                             FunctionRef<bool(const Vec2&)> is_clear) {
+  const Vec2& preferred = self.preferred;
+  const double yaw = DirectionToYaw(preferred);
+  if (g_debug) std::fprintf(stderr, "   crowdstep fastest=%.2f maxturn=%.2f\n", self.fastest_fraction, max_turn_rad);
+  SocialChoice best;
+  best.heading = preferred;
+  best.stop = true;
+  best.least_tau_s = kInfinity;
+  double best_cost = kInfinity;
+  for (const double turn_deg : kTurnsDeg) {
+    const double turn = DegToRad(turn_deg);
+    if (std::abs(turn) > max_turn_rad + 1e-9) continue;
+    const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
+    if (turn_deg != 0.0 && !is_clear(direction)) continue;
+    const double turn_cost = config.turn_weight * (1.0 - direction.dot(preferred));
+    if (turn_cost >= best_cost) continue;
+    // The pelvis covers the step along the chord between the way it faces and the new heading.
+    const Vec2 bisector = self.facing + direction;
+    const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
+    const Room along_chord = RoomAhead(self.position, chord, self.radius, neighbours);
+    const Room along_heading = RoomAhead(self.position, direction, self.radius, neighbours);
+    const double room_now = std::min(along_chord.now, along_heading.now);
+    const double room_stopped = std::min(along_chord.stopped, along_heading.stopped);
+    for (const double pace : kCrowdPaces) {
+      const double fraction = std::min(pace, self.fastest_fraction);
+      if (fraction < config.slowest_following_fraction) break;
+      const double slow = 1.0 - fraction;
+      const double cost = turn_cost + config.slow_weight * slow * slow;
+      if (cost >= best_cost) break;  // Slower paces only cost more.
+      const double step_s = body::StepTimeAtPace(self.step_time_s, fraction);
+      // The step, and the closing step that could follow it (half of it), must fit in the room
+      // ahead along its chord and its heading; and the pace keeps the time gap to the one ahead.
+      const double needed = 1.5 * fraction * self.speed * step_s;
+      if (needed > room_stopped || fraction * self.speed * config.time_gap_s > room_now) continue;
+      best_cost = cost;
+      best.heading = direction;
+      best.speed_fraction = fraction;
+      best.stop = false;
+      break;  // The fastest pace that fits this heading.
+    }
+  }
+  best.adjusted = best.stop || best.speed_fraction != 1.0 || best.heading != preferred;
+  return best;
+}
+
 SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
                               double max_turn_rad, const SocialConfig& config,
                               FunctionRef<bool(const Vec2&)> is_clear) {
@@ -88,6 +238,18 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     any = any || (n.present && (n.position - position).squaredNorm() <= range2);
   }
   if (!any) return choice;
+  if (self.crowding >= config.dense_crowding) {
+    return ChooseCrowdStep(self, neighbours, max_turn_rad, config, is_clear);
+  }
+
+  // How crowded it is around: what the walker accepts near others shrinks with it.
+  const double crowding = self.crowding;
+  const double accepted = 1.0 - crowding;
+  const double contact_margin = config.contact_margin_m * accepted;
+  const double personal_space = config.personal_space_m * accepted;
+  // Setting off from standing, it waits for those who may turn its way, unless packed in among
+  // them, where everyone's way is the crowd's.
+  const bool waits_to_set_off = self.setting_off && crowding < 0.5;
 
   const double yaw = DirectionToYaw(preferred);
   // The cost of a candidate velocity, the least time-to-collision it meets, and whether it is safe.
@@ -109,14 +271,17 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     const double own_leaves_s = self.leaves_after_m / speed + self.step_time_s;  // closing step
     // Until the walker could stand: this step, then the closing step (taken as the time it would
     // need to cover the stopping distance at this velocity), then a reaction time.
-    const double horizon =
-        self.step_time_s / std::sqrt(fraction) + self.stop_distance_m / speed + config.reaction_s;
+    // The closing step carries the pelvis over the half step its leading foot lands ahead, and
+    // slower steps are shorter (body.h): so is that half step.
+    // Packed in among others, people step on with no more room than the step takes (the room
+    // ahead, below, sets its pace): the stop after it and the reaction go as the crowding grows.
+    const double step_s = body::StepTimeAtPace(self.step_time_s, fraction);
+    const double horizon = step_s + accepted * (0.5 * step_s + config.reaction_s);
     // The pelvis turns through the step on an arc: it covers the step along the arc's chord,
     // halfway between the way it faces and the new heading, and walks on along the heading after.
     // The safety check follows that path; near others, the chord is where the bodies meet.
     const Vec2 bisector = self.facing + direction;
     const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
-    const double step_s = self.step_time_s / std::sqrt(fraction);
     const std::array<Leg, 2> own_path = {Leg{speed * chord, std::min(step_s, stands_s)},
                                          Leg{velocity, stands_s}};
     double energy = 0.0;
@@ -125,8 +290,8 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       const double distance2 = p.squaredNorm();
       if (!n.present || distance2 > range2) continue;
       const Vec2 closing = velocity - n.velocity;
-      const double contact = self.radius + n.radius + config.contact_margin_m;
-      const double personal = std::max(self.radius + n.radius + config.personal_space_m, contact);
+      const double contact = self.radius + n.radius + contact_margin;
+      const double personal = std::max(self.radius + n.radius + personal_space, contact);
       // Inside the other's personal space already, the energy goes by the time until the bodies
       // touch, so that the way out still costs less than the way in.
       const double tau = TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s,
@@ -136,6 +301,9 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       if (tau < config.max_tau_s) energy += InteractionEnergy(tau, config);
       if (base + energy >= give_up_above) return base + energy;
       if (!*safe) continue;
+      // One behind, whichever way this walker steps, is the one to keep clear: it has this walker
+      // ahead of it, as a follower does the one it follows.
+      if (p.dot(direction) <= 0.0 && p.dot(chord) <= 0.0 && distance2 > contact * contact) continue;
       // Touching already, only moving apart is safe. Otherwise the step must be safe if the other
       // walks on as it goes; and, for a walking neighbour on this walker's right, whom it gives
       // way to, also if that one slows as much as this walker would: two walkers who both slow to
@@ -168,10 +336,12 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
           distance2 <= contact * contact
               ? p.dot(closing) > 0.0
               : meets_walking_on(n.velocity) || meets(n.stopping) ||
-                    (self.setting_off && meets(n.heading_on)) ||
-                    (self.setting_off && !walking && on_right && meets_setting_off()) ||
+                    (waits_to_set_off && meets(n.heading_on)) ||
+                    (waits_to_set_off && !walking && on_right && meets_setting_off()) ||
                     (gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity));
       *safe = !unsafe;
+      if (std::getenv("TW_WHY") && unsafe && turn < 1e-9) std::fprintf(stderr, "WHY touch=%d walkon=%d stop=%d setoff=%d gw=%d d=%.2f\n", int(distance2 <= contact * contact), int(distance2 > contact*contact && meets_walking_on(n.velocity)), int(distance2 > contact*contact && meets(n.stopping)), int(distance2 > contact*contact && waits_to_set_off && meets(n.heading_on)), int(distance2 > contact*contact && gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity)), std::sqrt(distance2));
+      if (g_debug && unsafe && turn < 1e-9) std::fprintf(stderr, "   f=%.2f unsafe by n at (%.2f,%.2f) v=(%.2f,%.2f) d=%.2f contact=%.2f walkon=%d stop=%d setoff=%d gw=%d\n", fraction, p.x(), p.y(), n.velocity.x(), n.velocity.y(), std::sqrt(distance2), contact, int(meets_walking_on(n.velocity)), int(meets(n.stopping)), int(waits_to_set_off && meets(n.heading_on)), int(gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity)));
     }
     return base + energy;
   };
@@ -187,7 +357,9 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
   {
     double least_tau = kInfinity;
     bool safe = true;
-    if (score(preferred, 1.0, &least_tau, &safe, kInfinity) == 0.0 && safe) return choice;
+    const bool room = FreeDistanceAhead(position, preferred, self.radius + contact_margin,
+                                        neighbours) >= config.time_gap_s * self.speed;
+    if (room && score(preferred, 1.0, &least_tau, &safe, kInfinity) == 0.0 && safe) return choice;
   }
   // Otherwise it is the first candidate (no turn, at the fastest pace open to this step).
   Candidate cheapest{preferred};
@@ -198,16 +370,28 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     // No turn is the preferred heading itself, exactly (not through its yaw).
     const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
     if (turn_deg != 0.0 && !is_clear(direction)) continue;
+    // Following: no faster than the room ahead that way allows; with too little, no step.
+    const double room = FreeDistanceAhead(position, direction, self.radius + contact_margin,
+                                          neighbours) /
+                        (config.time_gap_s * self.speed);
+    const double top = std::min(self.fastest_fraction, room);
+    const bool room_to_step = top >= config.slowest_following_fraction;
+    if (std::getenv("TW_WHY") && turn_deg == 0.0 && !room_to_step) std::fprintf(stderr, "WHY room\n");
+    if (g_debug && turn_deg == 0.0) std::fprintf(stderr, "   crowding=%.2f room=%.2f top=%.2f\n", crowding, room, top);
+    double last_fraction = -1.0;
     for (const double step : kSpeedSteps) {
       const double slowest = std::min(config.min_speed_fraction, self.fastest_fraction);
-      Candidate c{direction,
-                  std::min(step > 0.0 ? std::max(step, slowest) : slowest, self.fastest_fraction)};
-      bool safe = true;
+      Candidate c{direction, std::max(std::min(step > 0.0 ? std::max(step, slowest) : slowest, top),
+                                      config.slowest_following_fraction)};
+      if (c.fraction == last_fraction) continue;  // Capped to the same pace as the last.
+      last_fraction = c.fraction;
+      bool safe = room_to_step;
       // Once a safe candidate is in hand, one that costs more cannot be chosen (the cheapest
       // unsafe one matters only when none is safe).
       const double give_up_above =
           std::isfinite(cheapest_safe.cost) ? cheapest_safe.cost - 1e-12 : kInfinity;
       c.cost = score(direction, c.fraction, &c.least_tau, &safe, give_up_above);
+      safe = safe && room_to_step;
       if (c.cost < cheapest.cost - 1e-12) cheapest = c;
       if (safe && c.cost < cheapest_safe.cost - 1e-12) cheapest_safe = c;
     }

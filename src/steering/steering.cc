@@ -11,8 +11,19 @@ constexpr double kHeadingStepDeg = 1.0;
 // Extra room planned beyond the required clearance, so that the arc the root actually follows
 // between two step headings (it turns gradually) does not cut inside it. [m]
 constexpr double kPlanningSlackM = 0.05;
+// The side clearance kept from walls and posts packed in a crowd. [m]
+constexpr double kCrowdSideClearanceM = 0.03;
 
 }  // namespace
+
+SteeringConfig InCrowd(const SteeringConfig& config, double crowding) {
+  if (crowding <= 0.0) return config;
+  SteeringConfig squeezed = config;
+  const double c = std::min(crowding, 1.0);
+  squeezed.side_clearance_m = (1.0 - c) * config.side_clearance_m +
+                              c * std::min(config.side_clearance_m, kCrowdSideClearanceM);
+  return squeezed;
+}
 
 double RequiredClearance(const world::Obstacle& obstacle, const body::Body& body,
                          const SteeringConfig& config) {

@@ -4,6 +4,9 @@
 // gait figures come from section 3 (speed, cadence, step length, stance and double support).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "tauwalk/core/result.h"
 #include "tauwalk/scene/scene_desc.h"
 
@@ -30,6 +33,21 @@ inline constexpr double kStepWidthRatio = 0.10 / 1.75;
 // length, so the centre is at 0.475: 0.475 F of foot behind it and 0.525 F in front.
 inline constexpr double kAnkleFromHeelRatio = 0.23;  // of foot length
 inline constexpr double kBallFromHeelRatio = 0.72;   // of foot length
+
+// The longest step people take however slowly they go: the walk ratio (step length over cadence,
+// which makes a step at a fraction f of the speed last t_s / sqrt(f)) holds down to about 1 m/s
+// only (Sekiya & Nagasaki 1998, human-locomotion-data.md section 3); below, shuffling in a crowd,
+// steps shorten at a cadence of no fewer than ~75 steps a minute. [s]
+inline constexpr double kLongestStepTimeS = 0.8;
+
+// How long a step at `fraction` of the normal speed lasts, for a normal step of `step_time_s`:
+// the walk ratio's step_time_s / sqrt(fraction), but no longer than kLongestStepTimeS (nor shorter
+// than the normal step). Its length is fraction x speed x that. [s]
+inline double StepTimeAtPace(double step_time_s, double fraction) {
+  const double walk_ratio_s = step_time_s / std::sqrt(fraction);
+  return walk_ratio_s <= kLongestStepTimeS ? walk_ratio_s
+                                           : std::max(step_time_s, kLongestStepTimeS);
+}
 
 struct Body {
   double height = 0.0;               // Standing height H. [m] [> 0]

@@ -35,6 +35,23 @@ struct SocialConfig {
   // and waits until one is.
   double reaction_s = 0.2;         // [s] [0, 5]
   double contact_margin_m = 0.10;  // [m] [0, 1]
+  // Following: a step's speed is at most the free distance ahead along its heading (to where the
+  // body would touch the nearest one in front, as they stand now) over this time gap, as in the
+  // collision-free speed model of Tordeux, Chraibi & Seyfried 2016 (T ~ 1 s); with a body's depth
+  // it gives the ~1.3 s headway within a lane of Hoogendoorn & Daamen 2005. [s] (0, 5]
+  double time_gap_s = 1.0;
+  // What people accept near others shrinks with the density around them: from crowd_density_low
+  // to crowd_density_high the personal space, the contact margin and the reaction time shrink
+  // linearly to nothing (lanes ~45 cm apart in a bottleneck, closer than a body is wide:
+  // Hoogendoorn & Daamen 2005). [1/m^2] [0, 10], low < high
+  double crowd_density_low = 0.5;
+  double crowd_density_high = 2.5;
+  // Slowest step a walker takes to follow the one ahead in a crowd, as a fraction of its preferred
+  // speed; with less room ahead than that it stops. [fraction] (0, 1]
+  double slowest_following_fraction = 0.1;
+  // From this crowding on (Crowding), a walker steps as people packed in a crowd do
+  // (ChooseCrowdStep). [fraction] [0, 1]
+  double dense_crowding = 0.5;
 };
 
 // A stretch of a predicted walk: the velocity held until `until_s` from now. [m/s] [s]
@@ -49,6 +66,7 @@ struct Neighbour {
   // Over the rest of the step it has begun (the step is committed). [m/s]
   Vec2 velocity = Vec2::Zero();
   double radius = 0.0;  // Half the shoulder width. [m]
+  Vec2 facing{1.0, 0.0};  // The way it faces. [unit]
   // When, from now, it will stand still at its goal; infinity while it is not heading there. [s]
   double stands_in_s = std::numeric_limits<double>::infinity();
   // When, from now, it will have reached its goal and left the scene, as arrived walkers do;
@@ -81,6 +99,26 @@ double TimeToContact(const Vec2& p, std::span<const Leg> own, std::span<const Le
 double TimeToCollisionStopping(const Vec2& p, const Vec2& own, double own_stop_s, const Vec2& other,
                                double other_stop_s, double radius);
 
+// Others within this of a walker count toward the density it feels around it. [m]
+inline constexpr double kDensityRadiusM = 1.0;
+
+// People per square metre within kDensityRadiusM of `position` (the present neighbours there, and
+// the walker itself). [1/m^2]
+double LocalDensity(const Vec2& position, std::span<const Neighbour> neighbours);
+
+// How crowded it is for a walker at `density`: 0 at and below crowd_density_low, 1 at and above
+// crowd_density_high, linear between. [fraction]
+double CrowdingAt(double density, const SocialConfig& config);
+// The same at `position` among `neighbours`.
+double Crowding(const Vec2& position, std::span<const Neighbour> neighbours,
+                const SocialConfig& config);
+
+// How far a walker at `position` can walk along the unit `direction` before a disc of `radius`
+// round it would touch one of the (present) neighbours, each a disc of its own radius where it
+// stands now; infinity when none is in the way. [m]
+double FreeDistanceAhead(const Vec2& position, const Vec2& direction, double radius,
+                         std::span<const Neighbour> neighbours);
+
 // The interaction energy of the power law for a time-to-collision. [>= 0]
 double InteractionEnergy(double tau_s, const SocialConfig& config);
 
@@ -111,12 +149,24 @@ struct SocialWalker {
   // It is setting off from standing: it waits for those walking by, whichever way they turn next
   // toward where they are going. (They, seeing it stand, cannot foresee it.)
   bool setting_off = false;
+  // How crowded it is around it (Crowding). [fraction] [0, 1]
+  double crowding = 0.0;
   // How far ahead it will stand still anyway: its goal, on the last leg. [m] [> 0]
   double stands_after_m = std::numeric_limits<double>::infinity();
   // How far ahead it will have reached its goal and left the scene (none for a goal it cannot
   // reach). [m] [> 0]
   double leaves_after_m = std::numeric_limits<double>::infinity();
 };
+
+// The step of a walker packed in among others: for each heading (as ChooseSocialStep turns them),
+// the fastest pace whose step, and the closing step that could follow, fit in the room ahead
+// (to the others where they stand and where their committed steps take them) and keep
+// SocialConfig::time_gap_s to the one ahead (the collision-free speed model of Tordeux, Chraibi &
+// Seyfried 2016); the heading and pace of least cost (turning, slowing) win. `stop` when no
+// heading leaves room for the slowest pace.
+SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
+                             double max_turn_rad, const SocialConfig& config,
+                             FunctionRef<bool(const Vec2&)> is_clear);
 
 // Picks the step's heading and speed. Candidates turn from `self.preferred` by up to
 // `max_turn_rad` and slow down to min_speed_fraction. `is_clear(direction)` tells whether a

@@ -44,6 +44,10 @@ struct SteeringState {
   }
 };
 
+// `config` for a walker among others, `crowding` (steering::Crowding) in [0, 1]: packed in, people
+// brush past walls and posts; the side clearance shrinks with the crowding to a few centimetres.
+SteeringConfig InCrowd(const SteeringConfig& config, double crowding);
+
 // How far the walking line must stay from an obstacle: the body's side plus side_clearance_m for an
 // obstacle above the knee, the feet plus low_obstacle_margin_m for one below it. [m]
 double RequiredClearance(const world::Obstacle& obstacle, const body::Body& body,
