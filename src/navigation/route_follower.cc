@@ -101,7 +101,17 @@ void RouteFollower::PassCorners(const Vec2& position, double waypoint_radius_m) 
     const Vec2 next = i + 1 < waypoints_.size() ? waypoints_[i + 1] : destination_;
     return from_corner.dot(next - corner) > 0.0;
   };
+  const std::size_t before = next_waypoint_;
   while (!on_last_leg() && passed(next_waypoint_)) ++next_waypoint_;
+  if (next_waypoint_ != before) MeasureTail();
+}
+
+void RouteFollower::MeasureTail() {
+  tail_m_ = 0.0;
+  for (std::size_t i = next_waypoint_; i < waypoints_.size(); ++i) {
+    const Vec2& next = i + 1 < waypoints_.size() ? waypoints_[i + 1] : destination_;
+    tail_m_ += (next - waypoints_[i]).norm();
+  }
 }
 
 void RouteFollower::Follow(std::vector<Vec2>& corners, const std::vector<bool>& scene_waypoint) {
@@ -111,6 +121,7 @@ void RouteFollower::Follow(std::vector<Vec2>& corners, const std::vector<bool>& 
   is_scene_waypoint_.assign(scene_waypoint.begin() + 1,
                             scene_waypoint.begin() + static_cast<std::ptrdiff_t>(end));
   next_waypoint_ = 0;
+  MeasureTail();
   ++route_version_;
 }
 

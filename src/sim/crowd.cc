@@ -12,6 +12,9 @@
 
 namespace tauwalk::sim {
 
+// The clearance of the route through gaps too narrow for SimConfig::route_clearance_m. [m]
+constexpr double kTightRouteClearanceM = 0.05;
+
 struct Crowd::Impl {
   Impl(const SimConfig& run_config, int threads)
       : config(run_config), pool(threads), workspaces(static_cast<std::size_t>(pool.threads())) {}
@@ -25,6 +28,9 @@ struct Crowd::Impl {
   const SimConfig config;  // The walkers refer to this copy.
   const world::World* world = nullptr;
   std::optional<navigation::NavMesh> navmesh;
+  // For the actors the first mesh cannot take to their goals: one kept clear by the widest body
+  // and a hand's breadth only, through the doors and gaps people squeeze through.
+  std::optional<navigation::NavMesh> tight_navmesh;
   // One array per stage, one entry per actor in scene order: what every update reads (motions,
   // the crowd's views) apart from what it seldom does (setups, records).
   std::vector<WalkerMotion> motions;
@@ -106,6 +112,27 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
   for (std::size_t i = 0; i < n; ++i) {
     InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i], bodies[i],
                world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
+  }
+  // A door narrower than the route's clearance on both sides closes the first mesh; people still
+  // go through it, closer to its frame.
+  const auto unreachable = [&](std::size_t i) { return impl->routes[i].unreachable(); };
+  bool any_unreachable = false;
+  for (std::size_t i = 0; i < n; ++i) any_unreachable = any_unreachable || unreachable(i);
+  if (impl->navmesh && any_unreachable) {
+    navigation::NavMeshConfig mesh_config = config.navigation;
+    mesh_config.agent_radius = widest + kTightRouteClearanceM;
+    // Fine enough that the mesh's erosion stays near the radius asked for.
+    mesh_config.cell_size = std::min(mesh_config.cell_size, mesh_config.agent_radius / 3.0);
+    Result<navigation::NavMesh> built = navigation::NavMesh::Build(world, points, mesh_config);
+    if (!built.ok()) return built.errors();
+    impl->tight_navmesh.emplace(std::move(built).value());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!unreachable(i)) continue;
+      InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i],
+                 bodies[i], world, &*impl->tight_navmesh, impl->config);
+      // Such a route passes the frames closer than the first mesh's clearance: the walk may too.
+      impl->setups[i].along_route.side_clearance_m = 0.0;
+    }
   }
   impl->crowd.resize(n);
   // The ground the actors walk: those points and the obstacles between.

@@ -152,6 +152,7 @@ steering::Neighbour Walker::View(double t) const {
   if (m_.phase == Phase::kStanding) {
     n.position = desc_.start;
     n.facing = YawToDirection(record_.stance_yaw);
+    n.to_go_m = route_.LeftToGo(desc_.start);
     // About to set off: its first step, half a step on toward its way in a step's time.
     const Vec2 way_on = route_.WayOn(desc_.start);
     if (t >= desc_.start_time && way_on.norm() > 1e-6) {
@@ -168,6 +169,7 @@ steering::Neighbour Walker::View(double t) const {
   const record::RootKey root = RootAtTime(t);
   n.position = root.position;
   n.facing = YawToDirection(root.yaw);
+  n.to_go_m = route_.LeftToGo(root.position);
   // The mean velocity over what is left of the step under way: where the step will take it.
   const double left = m_.root.from.t + m_.segment_duration - t;
   if (left > 1e-3) {

@@ -179,6 +179,7 @@ void Walker::LetGoPassedObstacles(const record::RootKey& root, const Heading& h)
 bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) {
   steering::StepAmongOthersInput in;
   in.self.crowding = h.crowding;
+  in.self.to_go_m = route_.LeftToGo(root.position);
   in.self.position = root.position;
   in.self.facing = YawToDirection(root.yaw);
   in.self.speed = body_.speed;

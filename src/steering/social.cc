@@ -120,6 +120,8 @@ namespace {
 
 // A body's depth (chest to back, with the arms' swing) over its shoulder width. [ratio]
 constexpr double kBodyDepthOverWidth = 0.6;
+// One whose centre is off a walker's line by this much of the two bodies' reach is beside it.
+constexpr double kBesideOverReach = 0.7;
 // Paces a walker packed in a crowd tries for a heading, fastest first. [fraction]
 constexpr std::array<double, 8> kCrowdPaces = {1.0, 0.85, 0.7, 0.55, 0.4, 0.3, 0.2, 0.1};
 
@@ -158,16 +160,24 @@ struct Room {
   double stopped = std::numeric_limits<double>::infinity();
 };
 
-Room RoomAhead(const Vec2& position, const Vec2& direction, double radius,
+Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, double to_go_m,
                std::span<const Neighbour> neighbours) {
   Room room;
   for (const Neighbour& n : neighbours) {
     if (!n.present) continue;
-    // Two side by side who both head a little toward each other each have the other ahead: the
-    // one further on goes first, the other waits behind it (for the one ahead, the other is
-    // behind). Not so for two who meet face to face.
-    const Vec2 now = n.position - position;
-    if (n.facing.dot(direction) > 0.0 && -now.dot(n.facing) > now.dot(direction)) continue;
+    // Packed in a queue, who has less of the way to go goes first: the other, going the same way,
+    // waits behind. (Each may have the other a little ahead, side by side, both heading for one
+    // door; an order both agree on leaves no ring of walkers each waiting for the next.) Not so
+    // for one coming the other way.
+    // Only one beside: one in front is in the way, whatever the order.
+    if (n.facing.dot(direction) > 0.0 && n.to_go_m > to_go_m) {
+      const Vec2 p = n.position - position;
+      const double reach = radius + n.radius;
+      const double along = p.dot(direction);
+      if (p.squaredNorm() - along * along >= kBesideOverReach * kBesideOverReach * reach * reach) {
+        continue;
+      }
+    }
     const double to_now = RoomTo(position, direction, radius, n.position, n.radius);
     room.now = std::min(room.now, to_now);
     room.stopped = std::min(room.stopped, RoomTo(position, direction, radius, StopPoint(n), n.radius));
@@ -192,16 +202,30 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
     const double turn = DegToRad(turn_deg);
     if (std::abs(turn) > max_turn_rad + 1e-9) continue;
     const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
-    if (turn_deg != 0.0 && !is_clear(direction)) continue;
+    if (turn_deg != 0.0 && !is_clear(direction)) {
+      if (g_debug) std::fprintf(stderr, "     turn %.0f not clear\n", turn_deg);
+      continue;
+    }
     const double turn_cost = config.turn_weight * (1.0 - direction.dot(preferred));
     if (turn_cost >= best_cost) continue;
     // The pelvis covers the step along the chord between the way it faces and the new heading.
     const Vec2 bisector = self.facing + direction;
     const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
-    const Room along_chord = RoomAhead(self.position, chord, self.radius, neighbours);
-    const Room along_heading = RoomAhead(self.position, direction, self.radius, neighbours);
+    if (g_debug && turn_deg == 0.0) {
+      for (const Neighbour& n : neighbours) {
+        const Vec2 now = n.position - self.position;
+        const double r1 = RoomTo(self.position, direction, self.radius, n.position, n.radius);
+        const double r2 = RoomTo(self.position, chord, self.radius, n.position, n.radius);
+        const double r3 = RoomTo(self.position, direction, self.radius, StopPoint(n), n.radius);
+        if (std::min({r1, r2, r3}) < 0.5) std::fprintf(stderr, "     blocker rel=(%.2f,%.2f) facing=(%.2f,%.2f) v=(%.2f,%.2f) present=%d rooms %.2f %.2f %.2f ignored=%d\n", now.x(), now.y(), n.facing.x(), n.facing.y(), n.velocity.x(), n.velocity.y(), int(n.present), r1, r2, r3, int(n.facing.dot(direction) > 0.0 && n.to_go_m > self.to_go_m));
+      }
+    }
+    const Room along_chord = RoomAhead(self.position, chord, self.radius, self.to_go_m, neighbours);
+    const Room along_heading =
+        RoomAhead(self.position, direction, self.radius, self.to_go_m, neighbours);
     const double room_now = std::min(along_chord.now, along_heading.now);
     const double room_stopped = std::min(along_chord.stopped, along_heading.stopped);
+    if (g_debug) std::fprintf(stderr, "     turn %.0f room now %.2f stopped %.2f\n", turn_deg, room_now, room_stopped);
     for (const double pace : kCrowdPaces) {
       const double fraction = std::min(pace, self.fastest_fraction);
       if (fraction < config.slowest_following_fraction) break;

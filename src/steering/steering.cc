@@ -135,7 +135,7 @@ std::optional<Vec2> KeepClearOfPlanned(const world::World& world, const Vec2& po
   if (clear) return kept;
   // Closer in than the route keeps (squeezed there by others): any heading the body fits by.
   SteeringConfig squeezed_config = route;
-  squeezed_config.side_clearance_m = 0.05;
+  squeezed_config.side_clearance_m = std::min(0.05, route.side_clearance_m);
   const Vec2 squeezed = ChooseHeading(world, planned, position, current, heading, look_ahead_m,
                                       body, squeezed_config, &clear);
   if (clear) return squeezed;

@@ -38,7 +38,7 @@ inline constexpr double kBallFromHeelRatio = 0.72;   // of foot length
 // which makes a step at a fraction f of the speed last t_s / sqrt(f)) holds down to about 1 m/s
 // only (Sekiya & Nagasaki 1998, human-locomotion-data.md section 3); below, shuffling in a crowd,
 // steps shorten at a cadence of no fewer than ~75 steps a minute. [s]
-inline constexpr double kLongestStepTimeS = 0.8;
+inline constexpr double kLongestStepTimeS = 0.65;
 
 // How long a step at `fraction` of the normal speed lasts, for a normal step of `step_time_s`:
 // the walk ratio's step_time_s / sqrt(fraction), but no longer than kLongestStepTimeS (nor shorter

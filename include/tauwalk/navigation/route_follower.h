@@ -56,6 +56,9 @@ class RouteFollower {
   const Vec2& next_corner() const {
     return on_last_leg() ? destination_ : waypoints_[next_waypoint_];
   }
+  // How far the route goes on from `position`: to the corner headed for, then corner to corner to
+  // the destination. [m]
+  double LeftToGo(const Vec2& position) const { return (next_corner() - position).norm() + tail_m_; }
   // The goal, or the closest reachable point to it. [m] [world]
   const Vec2& destination() const { return destination_; }
   bool unreachable() const { return unreachable_; }
@@ -74,6 +77,8 @@ class RouteFollower {
   Vec2 destination_ = Vec2::Zero();
   bool unreachable_ = false;
   std::size_t next_waypoint_ = 0;
+  double tail_m_ = 0.0;  // From the corner headed for to the destination, along the route. [m]
+  void MeasureTail();
   std::uint32_t route_version_ = 0;  // Counts the routes followed (Follow).
   // What ReplanFrom works in, kept so that planning anew allocates nothing.
   struct ReplanRoom {

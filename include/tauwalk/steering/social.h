@@ -67,6 +67,8 @@ struct Neighbour {
   Vec2 velocity = Vec2::Zero();
   double radius = 0.0;  // Half the shoulder width. [m]
   Vec2 facing{1.0, 0.0};  // The way it faces. [unit]
+  // How far its route goes on to its goal: in a queue, the one with less to go goes first. [m]
+  double to_go_m = std::numeric_limits<double>::infinity();
   // When, from now, it will stand still at its goal; infinity while it is not heading there. [s]
   double stands_in_s = std::numeric_limits<double>::infinity();
   // When, from now, it will have reached its goal and left the scene, as arrived walkers do;
@@ -151,6 +153,7 @@ struct SocialWalker {
   bool setting_off = false;
   // How crowded it is around it (Crowding). [fraction] [0, 1]
   double crowding = 0.0;
+  double to_go_m = 0.0;  // As Neighbour::to_go_m. [m]
   // How far ahead it will stand still anyway: its goal, on the last leg. [m] [> 0]
   double stands_after_m = std::numeric_limits<double>::infinity();
   // How far ahead it will have reached its goal and left the scene (none for a goal it cannot
