@@ -1,4 +1,3 @@
-#include <cstdlib>
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -71,14 +70,6 @@ int RunCommand(const RunOptions& options) {
   const world::World world(scene.value());
   pipeline::RunOptions run_options;
   run_options.config = options.config;
-  // DEBUG tuning overrides
-  if (const char* e = std::getenv("TW_T")) run_options.config.social.time_gap_s = std::atof(e);
-  if (const char* e = std::getenv("TW_LO")) run_options.config.social.crowd_density_low = std::atof(e);
-  if (const char* e = std::getenv("TW_HI")) run_options.config.social.crowd_density_high = std::atof(e);
-  if (const char* e = std::getenv("TW_PS")) run_options.config.social.personal_space_m = std::atof(e);
-  if (const char* e = std::getenv("TW_CM")) run_options.config.social.contact_margin_m = std::atof(e);
-  if (const char* e = std::getenv("TW_DC")) run_options.config.social.dense_crowding = std::atof(e);
-  if (const char* e = std::getenv("TW_RC")) run_options.config.route_clearance_m = std::atof(e);
   run_options.pose = options.pose;
   run_options.posed = posed.value();
   run_options.output_dir = options.output_dir;

@@ -92,6 +92,24 @@ Vec2 RouteFollower::WayOn(const Vec2& from) const {
   return c.way_on;
 }
 
+Vec2 RouteFollower::FurthestVisible(const Vec2& position, double within_m,
+                                    FunctionRef<bool(const Vec2&)> visible) const {
+  // The corners headed for, in order: waypoints_[next_waypoint_..] up to the first scene
+  // waypoint, else the destination after them.
+  std::size_t last = next_waypoint_;
+  while (last < waypoints_.size() && !is_scene_waypoint_[last]) ++last;
+  const bool to_destination = last >= waypoints_.size();
+  const std::size_t count = (to_destination ? waypoints_.size() : last + 1) - next_waypoint_ +
+                            (to_destination ? 1 : 0);
+  for (std::size_t i = count; i-- > 0;) {
+    const std::size_t index = next_waypoint_ + i;
+    const Vec2& corner = index < waypoints_.size() ? waypoints_[index] : destination_;
+    if ((corner - position).norm() > within_m) continue;
+    if (visible(corner)) return corner;
+  }
+  return Target(position);
+}
+
 void RouteFollower::PassCorners(const Vec2& position, double waypoint_radius_m) {
   const auto passed = [&](std::size_t i) {
     const Vec2& corner = waypoints_[i];

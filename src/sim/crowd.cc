@@ -130,6 +130,12 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
       if (!unreachable(i)) continue;
       InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i],
                  bodies[i], world, &*impl->tight_navmesh, impl->config);
+      if (unreachable(i)) {
+        // Not even so: the goal is walled in. The route to the closest point keeps its clearance.
+        InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i],
+                   bodies[i], world, &*impl->navmesh, impl->config);
+        continue;
+      }
       // Such a route passes the frames closer than the first mesh's clearance: the walk may too.
       impl->setups[i].along_route.side_clearance_m = 0.0;
     }

@@ -157,6 +157,9 @@ class Walker {
   void PlanNextStep(double t);
   struct Heading;
   Heading ChooseHeading(const record::RootKey& root, double crowding);
+  // Where the route has the walker head from `position`: its pursuit point, or, packed in a
+  // crowd, the furthest corner it can walk to straight.
+  Vec2 RouteTarget(const Vec2& position, double crowding);
   // The step among the others; false when the walker stands waiting instead.
   bool StepAmongOthers(double t, const record::RootKey& root, Heading& h);
   // The others weighed for the coming step, added to work_->neighbours.

@@ -6,11 +6,6 @@
 #include <span>
 
 #include "sim/walker.h"
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-// DEBUG
-namespace tauwalk::steering { extern thread_local bool g_debug; }
 #include "tauwalk/gait/swing.h"
 
 namespace tauwalk::sim {
@@ -18,6 +13,9 @@ namespace {
 
 // How far ahead the steering checks its path. [m]
 constexpr double kSteeringLookAheadM = 8.0;
+// Packed in a crowd, a walker looks this far along its route for the furthest corner it can head
+// for straight. [m]
+constexpr double kFurthestVisibleM = 15.0;
 // A final step shorter than this fraction of the normal one is folded into the closing step.
 constexpr double kShortestFinalStep = 0.25;
 // The part of a normal swing (fractions of its length) over which the sole holds its clearance.
@@ -41,6 +39,10 @@ struct Walker::Heading {
   bool blocked = false;
   double speed_fraction = 1.0;  // Of the walker's speed, for the others around.
   double crowding = 0.0;        // How crowded it is around (steering::Crowding).
+  // The pace was slowed for the others: shuffling among them, steps shorten at a steady cadence
+  // (body::StepTimeAtPace) and land half a step ahead. A step slowed for a turn alone keeps the
+  // walk ratio and the normal reach.
+  bool paced_by_others = false;
 };
 
 void Walker::PlanNextStep(double t) {
@@ -70,11 +72,6 @@ void Walker::PlanNextStep(double t) {
       h.speed_fraction = std::min(h.speed_fraction, config_.social.min_speed_fraction);
     }
   }
-  if (const char* dbg = std::getenv("TW_DEBUG"); dbg && desc_.id == dbg) {
-    std::fprintf(stderr, "t=%.2f pos=(%.2f,%.2f) phase=%d blocked=%d head=(%.2f,%.2f) frac=%.2f tgt=(%.2f,%.2f) ff=%d\n", t,
-                 root.position.x(), root.position.y(), int(m_.phase), int(h.blocked), h.heading.x(), h.heading.y(),
-                 h.speed_fraction, h.to_target.x(), h.to_target.y(), m_.footfalls);
-  }
   CommitStep(t, root, h);
 }
 
@@ -83,7 +80,7 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
   h.crowding = crowding;
   h.current = YawToDirection(root.yaw);
   h.heading = h.current;
-  h.to_target = route_.Target(root.position) - root.position;
+  h.to_target = RouteTarget(root.position, crowding) - root.position;
   // What lies ahead is judged over the way to the corner headed for (or the goal), not just to
   // the pursuit point.
   h.ahead = std::max(h.to_target.norm(), (route_.next_corner() - root.position).norm());
@@ -102,7 +99,6 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
   const double off_way = way.norm() > 1e-6 ? WrapAngle(DirectionToYaw(way) - root.yaw) : 0.0;
   if (m_.phase == Phase::kWalking && m_.footfalls == 0 && std::abs(off_way) > most) {
     h.blocked = true;
-    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP1 %.2f %.2f\n", root.position.x(), root.position.y());
     m_.wait_after_closing = true;
     h.heading = YawToDirection(root.yaw + std::clamp(off_way, -most, most));
   }
@@ -119,7 +115,6 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
                                         &clear, &steering_.detour_side);
     if (!clear && (m_.footfalls > 0 || m_.restarts > 0)) {
       h.blocked = true;
-    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP2 %.2f %.2f\n", root.position.x(), root.position.y());
       h.heading = h.current;
     }
   }
@@ -141,12 +136,30 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
       // Walking on would meet a wall (turned away from the route for others, say): stand, and
       // turn on the spot to where the way goes on.
       h.blocked = true;
-    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP3 %.2f %.2f\n", root.position.x(), root.position.y());
       m_.wait_after_closing = true;
       h.heading = h.current;
     }
   }
   return h;
+}
+
+Vec2 Walker::RouteTarget(const Vec2& position, double crowding) {
+  if (!setup_.routed || crowding < config_.social.dense_crowding) return route_.Target(position);
+  // Packed in, the way straight to a corner further on, or to the goal itself, keeping the
+  // route's clearance (as the crowd has it) from what the route was planned around.
+  const steering::SteeringConfig clearance = steering::InCrowd(setup_.along_route, crowding);
+  std::vector<ObstacleId>& planned = work_->planned_ids;
+  const auto visible = [&](const Vec2& corner) {
+    const Vec2 way = corner - position;
+    const double length = way.norm();
+    if (length < 1e-6) return true;
+    world_.QueryDisc(position + 0.5 * way,
+                     0.5 * length + body_.half_width() + clearance.side_clearance_m + 1.0, planned);
+    std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
+    return steering::PathIsClear(world_, planned, position, way / length, length, body_,
+                                 clearance);
+  };
+  return route_.FurthestVisible(position, kFurthestVisibleM, visible);
 }
 
 void Walker::LetGoPassedObstacles(const record::RootKey& root, const Heading& h) {
@@ -229,24 +242,18 @@ bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) 
            steering::PathIsClear(world_, planned, root.position, direction, look_ahead, body_,
                                  along_route);
   };
-  { const char* dbg = std::getenv("TW_DEBUG"); steering::g_debug = dbg && desc_.id == dbg; }
   const steering::OthersStep step = steering::StepAmongOthers(steering_, in, work_->neighbours,
                                                               config_.social, path_clear);
   if (step.took_way_out) m_.off_route = true;
-  if (const char* dbg = std::getenv("TW_DEBUG"); dbg && desc_.id == dbg) {
-    std::fprintf(stderr, "t=%.2f others action=%d n=%zu head=(%.2f,%.2f) frac=%.2f wayout=%d\n", t, int(step.action),
-                 work_->neighbours.size(), step.heading.x(), step.heading.y(), step.speed_fraction, int(step.took_way_out));
-  }
   if (step.action == steering::OthersAction::kWait) {
-    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "WAIT %.2f %.2f\n", root.position.x(), root.position.y());
     Wait(t, root);
     return false;
   }
   h.heading = step.heading;
   h.speed_fraction = step.speed_fraction;
+  h.paced_by_others = step.speed_fraction < 1.0;
   if (step.action == steering::OthersAction::kStop) {
     h.blocked = true;
-    if (std::getenv("TW_STOPS")) std::fprintf(stderr, "STOP4 %.2f %.2f\n", root.position.x(), root.position.y());
     m_.wait_after_closing = true;
   }
   return true;
@@ -328,7 +335,7 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
     // Gait initiation: the pelvis starts from rest and covers what is left of the first step after
     // the reach, so the first foot lands one step ahead of the stance: a normal one, or among
     // others one as short as the pace they leave room for (at the walk ratio, below).
-    if (h.speed_fraction < 1.0) {
+    if (h.paced_by_others) {
       stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
       const double first_step = h.speed_fraction * v * stride.duration;
       stride.reach = kLandingReachSteps * first_step;
@@ -338,12 +345,18 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
       stride.speed = (nominal - reach) / stride.duration;
     }
   } else if (h.speed_fraction < 1.0) {
-    // Slower for another walker: a shorter step at the body's walk ratio (step length grows with
-    // the square root of speed, body.h), its foot landing half of it ahead of the pelvis.
+    // Slower, for a sharp turn or for the others: a shorter step. At the body's walk ratio (step
+    // length grows with the square root of speed, body.h); among others no longer than the
+    // longest step, its foot landing half of it ahead of the pelvis.
     stride.speed = h.speed_fraction * v;
-    stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
-    step_length = stride.speed * stride.duration;
-    stride.reach = kLandingReachSteps * step_length;
+    if (h.paced_by_others) {
+      stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
+      step_length = stride.speed * stride.duration;
+      stride.reach = kLandingReachSteps * step_length;
+    } else {
+      step_length = nominal * std::sqrt(h.speed_fraction);
+      stride.duration = step_length / stride.speed;
+    }
   } else {
     gait::StepStart start;
     start.eye_before = RootAtTime(t - config_.dt_s).position;

@@ -12,7 +12,7 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   // The cheapest step toward `preferred` among the others. With `any_way`, every heading is a
   // candidate, not only those the step can turn to: a walker that has stood too long looks for a
   // way out, turning on the spot to take it.
-  const auto choose = [&](const Vec2& preferred, bool any_way) {
+  const auto choose = [&](const Vec2& preferred, bool any_way, double press) {
     SocialChoice none;
     none.heading = preferred;
     if (neighbours.empty()) return none;
@@ -22,11 +22,18 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
     };
     SocialWalker self = walker.self;
     self.preferred = preferred;
+    self.press = press;
     return ChooseSocialStep(self, neighbours, max_turn, config, is_clear);
   };
 
   OthersStep step;
-  SocialChoice social = choose(state.way_out.value_or(walker.heading), false);
+  SocialChoice social = choose(state.way_out.value_or(walker.heading), false, 1.0);
+  // Packed in and kept waiting, the walker presses in a little.
+  if (social.stop && walker.self.crowding >= config.dense_crowding &&
+      state.waiting_since_s >= 0.0 && walker.t_s - state.waiting_since_s >= kPressAfterS) {
+    const SocialChoice pressed = choose(walker.heading, false, kPressedReach);
+    if (!pressed.stop) social = pressed;
+  }
   Vec2 wanted = walker.to_target.norm() > 1e-6 ? Vec2(walker.to_target.normalized()) : current;
   if (social.stop) state.way_out.reset();  // The way out closed too: look afresh.
   // Stood too long with no step safe toward the goal (others standing around it, as in a knot
@@ -37,7 +44,7 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   if (packed) state.way_out.reset();
   if (!packed && social.stop && walker.standing && state.waiting_since_s >= 0.0 &&
       walker.t_s - state.waiting_since_s >= kWayOutAfterS) {
-    const SocialChoice way_out = choose(walker.heading, true);
+    const SocialChoice way_out = choose(walker.heading, true, 1.0);
     if (!way_out.stop) {
       step.took_way_out = true;
       if (way_out.heading.dot(current) >= std::cos(walker.turn_rad) - 1e-9) {

@@ -7,10 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include <cstdio>
-#include <cstdlib>
 namespace tauwalk::steering {
-thread_local bool g_debug = false;  // DEBUG
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -120,6 +117,8 @@ namespace {
 
 // A body's depth (chest to back, with the arms' swing) over its shoulder width. [ratio]
 constexpr double kBodyDepthOverWidth = 0.6;
+// How far, beyond a step's own length, a crossing walker is looked for. [m]
+constexpr double kCrossingReachM = 2.0;
 // One whose centre is off a walker's line by this much of the two bodies' reach is beside it.
 constexpr double kBesideOverReach = 0.7;
 // Paces a walker packed in a crowd tries for a heading, fastest first. [fraction]
@@ -137,20 +136,31 @@ Vec2 StopPoint(const Neighbour& n) {
   return at;
 }
 
-// How far a walker can walk along `direction` before touching the body of a neighbour at `q`;
-// infinity when that body is not in the way. [m]
-double RoomTo(const Vec2& position, const Vec2& direction, double radius, const Vec2& q,
-              double other_radius) {
+// How far a walker can walk along `direction` before its body touches that of a neighbour at `q`
+// facing `facing`; infinity when it never would. Bodies are shallower than they are wide: the two
+// together are taken as an ellipse round the neighbour, `reach` (the sum of the half widths)
+// across its facing and kBodyDepthOverWidth of that along it, so one behind the other come closer
+// than two side by side. Touching already, any way that does not press further in is free (the
+// bodies slide past each other); one that does has no room. [m]
+double RoomTo(const Vec2& position, const Vec2& direction, double reach, const Vec2& q,
+              const Vec2& facing) {
   const Vec2 p = q - position;
-  const double along = p.dot(direction);
-  if (along <= 0.0) return std::numeric_limits<double>::infinity();
-  const double reach = radius + other_radius;
-  const double lateral2 = p.squaredNorm() - along * along;
-  if (lateral2 >= reach * reach) return std::numeric_limits<double>::infinity();
-  // Bodies are shallower than they are wide: one behind the other they come closer than side by
-  // side (the ellipse of the two bodies' outlines, kBodyDepthOverWidth).
-  const double depth = kBodyDepthOverWidth * reach;
-  return std::max(0.0, along - depth * std::sqrt(1.0 - lateral2 / (reach * reach)));
+  const Vec2 u = facing;
+  const Vec2 v = LeftOf(facing);
+  const double along_axis = kBodyDepthOverWidth * reach;
+  const double pu = p.dot(u) / along_axis;
+  const double pv = p.dot(v) / reach;
+  const double du = direction.dot(u) / along_axis;
+  const double dv = direction.dot(v) / reach;
+  // |p - s d|^2 in the ellipse's scaled frame: a s^2 - 2 b s + c; contact where it is 1.
+  const double a = du * du + dv * dv;
+  const double b = pu * du + pv * dv;
+  const double c = pu * pu + pv * pv;
+  if (c <= 1.0) return b > 1e-9 ? 0.0 : kInfinity;
+  if (b <= 0.0 || a <= 0.0) return kInfinity;
+  const double discriminant = b * b - a * (c - 1.0);
+  if (discriminant <= 0.0) return kInfinity;
+  return (c - 1.0) / (b + std::sqrt(discriminant));
 }
 
 // The room ahead of a walker along a heading.
@@ -161,7 +171,7 @@ struct Room {
 };
 
 Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, double to_go_m,
-               std::span<const Neighbour> neighbours) {
+               double press, std::span<const Neighbour> neighbours) {
   Room room;
   for (const Neighbour& n : neighbours) {
     if (!n.present) continue;
@@ -178,11 +188,34 @@ Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, doubl
         continue;
       }
     }
-    const double to_now = RoomTo(position, direction, radius, n.position, n.radius);
-    room.now = std::min(room.now, to_now);
-    room.stopped = std::min(room.stopped, RoomTo(position, direction, radius, StopPoint(n), n.radius));
+    const double reach = press * (radius + n.radius);
+    room.now = std::min(room.now, RoomTo(position, direction, reach, n.position, n.facing));
+    room.stopped =
+        std::min(room.stopped, RoomTo(position, direction, reach, StopPoint(n), n.facing));
   }
   return room;
+}
+
+// Whether a step along `chord` at `speed` for `step_s` would run the walker's body through that of
+// one crossing its way, should that one walk on or stop as soon as it can: the bodies' centres
+// coming closer than their depths (shoulders may press; bodies do not pass through each other).
+bool CrossesSomeone(const SocialWalker& self, const Vec2& chord, double speed, double step_s,
+                    std::span<const Neighbour> neighbours) {
+  const std::array<Leg, 2> own = {Leg{speed * chord, step_s}, Leg{Vec2::Zero()}};
+  for (const Neighbour& n : neighbours) {
+    if (!n.present) continue;
+    const Vec2 p = n.position - self.position;
+    const double depths = kBodyDepthOverWidth * self.press * (self.radius + n.radius);
+    const double horizon = step_s + kCrossingReachM / std::max(speed, 1e-6);
+    if (p.squaredNorm() > horizon * horizon * 4.0 + 1.0) continue;  // Too far to meet.
+    if (p.squaredNorm() <= depths * depths) continue;  // Already that close: the room decides.
+    const Leg walking_on{n.velocity};
+    if (TimeToContact(p, own, std::span(&walking_on, 1), depths) < step_s ||
+        TimeToContact(p, own, n.stopping, depths) < step_s) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -192,7 +225,6 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
                              FunctionRef<bool(const Vec2&)> is_clear) {
   const Vec2& preferred = self.preferred;
   const double yaw = DirectionToYaw(preferred);
-  if (g_debug) std::fprintf(stderr, "   crowdstep fastest=%.2f maxturn=%.2f\n", self.fastest_fraction, max_turn_rad);
   SocialChoice best;
   best.heading = preferred;
   best.stop = true;
@@ -202,30 +234,18 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
     const double turn = DegToRad(turn_deg);
     if (std::abs(turn) > max_turn_rad + 1e-9) continue;
     const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
-    if (turn_deg != 0.0 && !is_clear(direction)) {
-      if (g_debug) std::fprintf(stderr, "     turn %.0f not clear\n", turn_deg);
-      continue;
-    }
+    if (turn_deg != 0.0 && !is_clear(direction)) continue;
     const double turn_cost = config.turn_weight * (1.0 - direction.dot(preferred));
     if (turn_cost >= best_cost) continue;
     // The pelvis covers the step along the chord between the way it faces and the new heading.
     const Vec2 bisector = self.facing + direction;
     const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
-    if (g_debug && turn_deg == 0.0) {
-      for (const Neighbour& n : neighbours) {
-        const Vec2 now = n.position - self.position;
-        const double r1 = RoomTo(self.position, direction, self.radius, n.position, n.radius);
-        const double r2 = RoomTo(self.position, chord, self.radius, n.position, n.radius);
-        const double r3 = RoomTo(self.position, direction, self.radius, StopPoint(n), n.radius);
-        if (std::min({r1, r2, r3}) < 0.5) std::fprintf(stderr, "     blocker rel=(%.2f,%.2f) facing=(%.2f,%.2f) v=(%.2f,%.2f) present=%d rooms %.2f %.2f %.2f ignored=%d\n", now.x(), now.y(), n.facing.x(), n.facing.y(), n.velocity.x(), n.velocity.y(), int(n.present), r1, r2, r3, int(n.facing.dot(direction) > 0.0 && n.to_go_m > self.to_go_m));
-      }
-    }
-    const Room along_chord = RoomAhead(self.position, chord, self.radius, self.to_go_m, neighbours);
+    const Room along_chord =
+        RoomAhead(self.position, chord, self.radius, self.to_go_m, self.press, neighbours);
     const Room along_heading =
-        RoomAhead(self.position, direction, self.radius, self.to_go_m, neighbours);
+        RoomAhead(self.position, direction, self.radius, self.to_go_m, self.press, neighbours);
     const double room_now = std::min(along_chord.now, along_heading.now);
     const double room_stopped = std::min(along_chord.stopped, along_heading.stopped);
-    if (g_debug) std::fprintf(stderr, "     turn %.0f room now %.2f stopped %.2f\n", turn_deg, room_now, room_stopped);
     for (const double pace : kCrowdPaces) {
       const double fraction = std::min(pace, self.fastest_fraction);
       if (fraction < config.slowest_following_fraction) break;
@@ -237,6 +257,7 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
       // ahead along its chord and its heading; and the pace keeps the time gap to the one ahead.
       const double needed = 1.5 * fraction * self.speed * step_s;
       if (needed > room_stopped || fraction * self.speed * config.time_gap_s > room_now) continue;
+      if (CrossesSomeone(self, chord, fraction * self.speed, step_s, neighbours)) continue;
       best_cost = cost;
       best.heading = direction;
       best.speed_fraction = fraction;
@@ -364,8 +385,6 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
                     (waits_to_set_off && !walking && on_right && meets_setting_off()) ||
                     (gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity));
       *safe = !unsafe;
-      if (std::getenv("TW_WHY") && unsafe && turn < 1e-9) std::fprintf(stderr, "WHY touch=%d walkon=%d stop=%d setoff=%d gw=%d d=%.2f\n", int(distance2 <= contact * contact), int(distance2 > contact*contact && meets_walking_on(n.velocity)), int(distance2 > contact*contact && meets(n.stopping)), int(distance2 > contact*contact && waits_to_set_off && meets(n.heading_on)), int(distance2 > contact*contact && gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity)), std::sqrt(distance2));
-      if (g_debug && unsafe && turn < 1e-9) std::fprintf(stderr, "   f=%.2f unsafe by n at (%.2f,%.2f) v=(%.2f,%.2f) d=%.2f contact=%.2f walkon=%d stop=%d setoff=%d gw=%d\n", fraction, p.x(), p.y(), n.velocity.x(), n.velocity.y(), std::sqrt(distance2), contact, int(meets_walking_on(n.velocity)), int(meets(n.stopping)), int(waits_to_set_off && meets(n.heading_on)), int(gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity)));
     }
     return base + energy;
   };
@@ -400,8 +419,6 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
                         (config.time_gap_s * self.speed);
     const double top = std::min(self.fastest_fraction, room);
     const bool room_to_step = top >= config.slowest_following_fraction;
-    if (std::getenv("TW_WHY") && turn_deg == 0.0 && !room_to_step) std::fprintf(stderr, "WHY room\n");
-    if (g_debug && turn_deg == 0.0) std::fprintf(stderr, "   crowding=%.2f room=%.2f top=%.2f\n", crowding, room, top);
     double last_fraction = -1.0;
     for (const double step : kSpeedSteps) {
       const double slowest = std::min(config.min_speed_fraction, self.fastest_fraction);

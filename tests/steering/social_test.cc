@@ -136,7 +136,9 @@ TEST(ChooseSocialStep, KeepsItsDistanceBehindOneWhoMightStop) {
                        kAllClear);
   EXPECT_FALSE(c.stop);
   EXPECT_LT(c.speed_fraction, 1.0);
-  // One that would walk on even then is followed at full pace.
+  // One that would walk on even then, far enough ahead to keep the time gap, is followed at full
+  // pace.
+  ahead.position = {2.0, 0.0};
   ahead.stopping = {Leg{{1.35, 0.0}}, Leg{{1.35, 0.0}}};
   const SocialChoice d =
       ChooseSocialStep(WalkerAtOrigin(), std::span(&ahead, 1), DegToRad(30), SocialConfig{},

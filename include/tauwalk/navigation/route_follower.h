@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tauwalk/core/function_ref.h"
 #include "tauwalk/core/vec.h"
 #include "tauwalk/navigation/navmesh.h"
 #include "tauwalk/navigation/route.h"
@@ -37,6 +38,12 @@ class RouteFollower {
   // past a scene waypoint (which must be visited) or the destination; the destination itself on
   // the last leg. [m] [world]
   Vec2 Target(const Vec2& position) const;
+  // The furthest of the route's corners still to come, up to the next scene waypoint or the
+  // destination and within `within_m` of `position`, that `visible` says can be walked to
+  // straight; Target(position) when none can. People packed in a crowd head straight for where
+  // they see their way go on, spread across the gaps on it rather than all round one corner. [m]
+  Vec2 FurthestVisible(const Vec2& position, double within_m,
+                       FunctionRef<bool(const Vec2&)> visible) const;
   // Target(from) - from, kept from one call to the next while neither `from` nor the route
   // changes: the crowd asks every step, and the route's corners lie far off in memory. [m]
   Vec2 WayOn(const Vec2& from) const;

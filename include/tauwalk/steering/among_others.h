@@ -17,6 +17,10 @@ namespace tauwalk::steering {
 // A walker that has stood this long for others, with no safe step toward its goal, takes any safe
 // way. [s]
 inline constexpr double kWayOutAfterS = 1.0;
+// Packed in a crowd, a walker that has waited this long presses in: bodies give a little. [s]
+inline constexpr double kPressAfterS = 1.0;
+// How far they give: the reach between two bodies pressed together, of their half widths. [fraction]
+inline constexpr double kPressedReach = 0.8;
 
 // The walker, as the step among others sees it.
 struct StepAmongOthersInput {

@@ -39,7 +39,7 @@ struct SocialConfig {
   // body would touch the nearest one in front, as they stand now) over this time gap, as in the
   // collision-free speed model of Tordeux, Chraibi & Seyfried 2016 (T ~ 1 s); with a body's depth
   // it gives the ~1.3 s headway within a lane of Hoogendoorn & Daamen 2005. [s] (0, 5]
-  double time_gap_s = 1.0;
+  double time_gap_s = 0.5;
   // What people accept near others shrinks with the density around them: from crowd_density_low
   // to crowd_density_high the personal space, the contact margin and the reaction time shrink
   // linearly to nothing (lanes ~45 cm apart in a bottleneck, closer than a body is wide:
@@ -154,6 +154,9 @@ struct SocialWalker {
   // How crowded it is around it (Crowding). [fraction] [0, 1]
   double crowding = 0.0;
   double to_go_m = 0.0;  // As Neighbour::to_go_m. [m]
+  // Packed in and kept waiting, people press in: the bodies' reach is taken as this fraction of
+  // their half widths. [fraction] (0, 1]
+  double press = 1.0;
   // How far ahead it will stand still anyway: its goal, on the last leg. [m] [> 0]
   double stands_after_m = std::numeric_limits<double>::infinity();
   // How far ahead it will have reached its goal and left the scene (none for a goal it cannot

@@ -1,0 +1,90 @@
+// Small versions of the crowd experiments (docs/crowd-validation.md): they fail if the crowd jams.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "tauwalk/eval/trajectories.h"
+#include "tauwalk/scene/experiment_scenes.h"
+#include "tauwalk/sim/simulation.h"
+
+namespace tauwalk::sim {
+namespace {
+
+// The deepest two shoulder discs may come into each other pressed in a crush, with a margin for
+// the 10 Hz sampling. [m]
+constexpr double kPressedOverlapM = 0.3;
+
+struct Outcome {
+  int arrived = 0;
+  int actors = 0;
+  double last_arrival_s = 0.0;
+  // The deepest two bodies (shoulder discs) ever came into each other, sampled at 10 Hz. [m]
+  double deepest_overlap_m = 0.0;
+};
+
+Outcome Walk(const scene::SceneDesc& scene, double max_time_s) {
+  const world::World world(scene);
+  SimConfig config;
+  config.max_time_s = max_time_s;
+  const record::RunRecord run = Simulate(scene, world, config).value();
+  Outcome out;
+  out.actors = static_cast<int>(run.actors.size());
+  for (const record::ActorRecord& a : run.actors) {
+    if (!a.reached_goal) continue;
+    ++out.arrived;
+    out.last_arrival_s = std::max(out.last_arrival_s, a.time_s);
+  }
+  // Frame by frame: every pair of the actors walking then.
+  std::vector<eval::TrajectorySample> frame;
+  double frame_t = -1.0;
+  const auto measure = [&] {
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      for (std::size_t j = i + 1; j < frame.size(); ++j) {
+        const double reach = run.actors[frame[i].actor].body.half_width() +
+                             run.actors[frame[j].actor].body.half_width();
+        const double d = (frame[i].position - frame[j].position).norm();
+        out.deepest_overlap_m = std::max(out.deepest_overlap_m, reach - d);
+      }
+    }
+    frame.clear();
+  };
+  eval::ForEachTrajectorySample(run, eval::kTrajectoryRateHz, [&](const eval::TrajectorySample& s) {
+    if (s.t_s != frame_t) {
+      measure();
+      frame_t = s.t_s;
+    }
+    // Those who arrived and left are no longer there.
+    const record::ActorRecord& a = run.actors[s.actor];
+    if (!(a.reached_goal && s.t_s >= a.time_s)) frame.push_back(s);
+  });
+  measure();
+  return out;
+}
+
+TEST(CrowdFlow, ANarrowDoorEmptiesTheRoom) {
+  scene::BottleneckSpec spec;
+  spec.width_m = 1.0;
+  spec.people = 40;
+  const Outcome out = Walk(scene::BottleneckScene(spec), 120.0);
+  EXPECT_EQ(out.arrived, out.actors);
+  // 40 through a metre-wide door: people take about 20 s (~2 /s); a jam takes the whole limit.
+  EXPECT_LT(out.last_arrival_s, 90.0);
+  // Bodies press together in a crush but never pass through one another: shoulder discs overlap by
+  // no more than their reach less the bodies' pressed depth (0.46 - 0.8 x 0.28 m, about 0.24 m).
+  EXPECT_LT(out.deepest_overlap_m, kPressedOverlapM);
+}
+
+TEST(CrowdFlow, ADenseCorridorWalksOn) {
+  scene::CorridorSpec spec;
+  spec.density = 2.0;
+  spec.length_m = 20.0;
+  spec.fill_m = 8.0;
+  const Outcome out = Walk(scene::CorridorScene(spec), 90.0);
+  EXPECT_EQ(out.arrived, out.actors);
+  EXPECT_LT(out.deepest_overlap_m, kPressedOverlapM);
+}
+
+}  // namespace
+}  // namespace tauwalk::sim

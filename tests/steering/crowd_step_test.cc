@@ -1,0 +1,133 @@
+// The step of a walker packed in a crowd (social.h: ChooseCrowdStep, LocalDensity, Crowding) and
+// the steady cadence of shuffling steps (body::StepTimeAtPace).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tauwalk/body/body.h"
+#include "tauwalk/steering/social.h"
+
+namespace tauwalk::steering {
+namespace {
+
+const auto kAllClear = [](const Vec2&) { return true; };
+
+// A walker at the origin heading along +X at 1.35 m/s, packed in, with `to_go_m` of its way left.
+SocialWalker PackedWalker(double to_go_m = 10.0) {
+  SocialWalker w;
+  w.position = {0.0, 0.0};
+  w.preferred = {1.0, 0.0};
+  w.facing = {1.0, 0.0};
+  w.speed = 1.35;
+  w.radius = 0.23;
+  w.step_time_s = 0.53;
+  w.crowding = 1.0;
+  w.to_go_m = to_go_m;
+  return w;
+}
+
+// One standing at `at`, facing +X, with `to_go_m` of its way left.
+Neighbour StandingAt(const Vec2& at, double to_go_m = 9.0) {
+  Neighbour n;
+  n.position = at;
+  n.radius = 0.23;
+  n.facing = {1.0, 0.0};
+  n.to_go_m = to_go_m;
+  return n;
+}
+
+TEST(ChooseCrowdStep, FollowsTheOneAheadAtAPaceSetByTheGap) {
+  const SocialConfig config;
+  const auto pace_behind = [&](double gap_m) {
+    const std::vector<Neighbour> ahead = {StandingAt({gap_m, 0.0})};
+    return ChooseCrowdStep(PackedWalker(), ahead, 0.0, config, kAllClear);
+  };
+  const SocialChoice far = pace_behind(4.0);
+  const SocialChoice near = pace_behind(1.0);
+  const SocialChoice close = pace_behind(0.6);
+  EXPECT_FALSE(far.stop);
+  EXPECT_EQ(far.speed_fraction, 1.0);
+  ASSERT_FALSE(near.stop);
+  ASSERT_FALSE(close.stop);
+  // The nearer the one ahead, the slower; and the step with the closing step after it stays
+  // behind its back (one behind the other, bodies come closer than their width).
+  EXPECT_LT(near.speed_fraction, far.speed_fraction);
+  EXPECT_LT(close.speed_fraction, near.speed_fraction);
+  const double step_m = close.speed_fraction * 1.35 *
+                        body::StepTimeAtPace(0.53, close.speed_fraction);
+  EXPECT_LE(1.5 * step_m, 0.6 - 0.6 * 0.46 + 1e-9);
+}
+
+TEST(ChooseCrowdStep, StopsWithNoRoomForTheSlowestStep) {
+  const std::vector<Neighbour> ahead = {StandingAt({0.35, 0.0})};
+  const SocialChoice c = ChooseCrowdStep(PackedWalker(), ahead, 0.0, SocialConfig{}, kAllClear);
+  EXPECT_TRUE(c.stop);
+}
+
+TEST(ChooseCrowdStep, WhoHasLessOfTheWayToGoGoesFirst) {
+  // Two pressed shoulder to shoulder, each turning a little toward the other to make for one door:
+  // each would press into the other. The one with less of its way to go steps on; the other
+  // waits behind it.
+  SocialWalker first = PackedWalker(5.0);
+  first.preferred = YawToDirection(DegToRad(-20.0));  // toward +Z, where the other stands
+  SocialWalker second = PackedWalker(5.5);
+  second.position = {0.0, 0.42};
+  second.preferred = YawToDirection(DegToRad(20.0));  // toward -Z
+  ASSERT_GT(first.preferred.y(), 0.0);
+  ASSERT_LT(second.preferred.y(), 0.0);
+  const Neighbour second_seen = StandingAt(second.position, second.to_go_m);
+  const Neighbour first_seen = StandingAt(first.position, first.to_go_m);
+  const SocialConfig config;
+  EXPECT_FALSE(ChooseCrowdStep(first, {&second_seen, 1}, 0.0, config, kAllClear).stop);
+  EXPECT_TRUE(ChooseCrowdStep(second, {&first_seen, 1}, 0.0, config, kAllClear).stop);
+  // With the ways to go the other way round, the other goes first.
+  SocialWalker first_behind = first;
+  first_behind.to_go_m = 6.0;
+  EXPECT_TRUE(ChooseCrowdStep(first_behind, {&second_seen, 1}, 0.0, config, kAllClear).stop);
+}
+
+TEST(ChooseCrowdStep, TouchingBodiesSlidePastEachOther) {
+  // Pressed shoulder to shoulder, walking on alongside does not press further in; stepping into
+  // the other does.
+  const std::vector<Neighbour> beside = {StandingAt({0.0, 0.40})};
+  const SocialConfig config;
+  EXPECT_FALSE(ChooseCrowdStep(PackedWalker(), beside, 0.0, config, kAllClear).stop);
+  SocialWalker into = PackedWalker();
+  into.preferred = Vec2(0.5, 1.0).normalized();
+  EXPECT_TRUE(ChooseCrowdStep(into, beside, 0.0, config, kAllClear).stop);
+}
+
+TEST(ChooseCrowdStep, TurnsToWhereThereIsRoom) {
+  // Blocked straight ahead but free to the side: a turned step rather than a stop.
+  const std::vector<Neighbour> ahead = {StandingAt({0.4, 0.0})};
+  const SocialChoice c =
+      ChooseCrowdStep(PackedWalker(), ahead, DegToRad(60), SocialConfig{}, kAllClear);
+  ASSERT_FALSE(c.stop);
+  EXPECT_GT(std::abs(c.heading.y()), 0.2);
+}
+
+TEST(Crowding, GrowsWithTheDensityAround) {
+  const SocialConfig config;
+  EXPECT_NEAR(LocalDensity({0.0, 0.0}, {}), 1.0 / kPi, 1e-12);
+  std::vector<Neighbour> around;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2.0 * kPi * i / 8.0;
+    around.push_back(StandingAt({0.6 * std::cos(a), 0.6 * std::sin(a)}));
+  }
+  around.push_back(StandingAt({5.0, 0.0}));  // Too far to count.
+  EXPECT_NEAR(LocalDensity({0.0, 0.0}, around), 9.0 / kPi, 1e-12);
+  EXPECT_EQ(Crowding({0.0, 0.0}, {}, config), 0.0);
+  EXPECT_EQ(Crowding({0.0, 0.0}, around, config), 1.0);
+  EXPECT_NEAR(CrowdingAt(1.5, config), 0.5, 1e-12);
+}
+
+TEST(StepTimeAtPace, KeepsTheWalkRatioThenASteadyCadence) {
+  EXPECT_DOUBLE_EQ(body::StepTimeAtPace(0.53, 1.0), 0.53);
+  EXPECT_NEAR(body::StepTimeAtPace(0.53, 0.81), 0.53 / 0.9, 1e-12);
+  EXPECT_EQ(body::StepTimeAtPace(0.53, 0.1), body::kLongestStepTimeS);
+  EXPECT_EQ(body::StepTimeAtPace(0.9, 0.1), 0.9);  // Never shorter than the normal step.
+}
+
+}  // namespace
+}  // namespace tauwalk::steering
