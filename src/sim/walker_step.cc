@@ -38,7 +38,9 @@ struct Walker::Heading {
   // No clear way on: the feet close together (a stop, or a turn on the spot).
   bool blocked = false;
   double speed_fraction = 1.0;  // Of the walker's speed, for the others around.
-  double crowding = 0.0;        // How crowded it is around (steering::Crowding).
+  // How crowded it is around, by everyone and by those going its way (steering::SocialWalker).
+  double crowding = 0.0;
+  double stream = 0.0;
   // The pace was slowed for the others: shuffling among them, steps shorten at a steady cadence
   // (body::StepTimeAtPace) and land half a step ahead. A step slowed for a turn alone keeps the
   // walk ratio and the normal reach.
@@ -57,7 +59,10 @@ void Walker::PlanNextStep(double t) {
   route_.PassCorners(root.position, config_.steering.waypoint_radius_m);
   work_->neighbours.clear();
   if (m_.phase == Phase::kWalking) GatherNeighbours(root);
-  Heading h = ChooseHeading(root, steering::Crowding(root.position, work_->neighbours, config_.social));
+  const std::span<const steering::Neighbour> around = work_->neighbours;
+  Heading h = ChooseHeading(
+      root, steering::CrowdingAt(steering::LocalDensity(root.position, around), config_.social));
+  h.stream = steering::Crowding(root.position, YawToDirection(root.yaw), around, config_.social);
   // Other walkers: the step turns or shortens to keep clear of them, unless a crossing is being
   // timed (its steps are fixed by the obstacle) or the walk is starting or ending.
   if (m_.phase == Phase::kWalking && !h.blocked && verdicts_.to_step_over().empty() &&
@@ -130,7 +135,11 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
     const std::optional<Vec2> kept = steering::KeepClearOfPlanned(
         world_, root.position, h.current, h.heading, (2.0 + kLandingReachSteps) * body_.step_length,
         body_, route, work_->planned_ids);
-    if (kept) {
+    // The way on lies behind, and the only heading that keeps clear walks away from it (along a
+    // wall it was turned toward): better to stand and turn on the spot.
+    const bool walks_away = kept && h.turn_on_the_spot && h.to_target.norm() > 1e-6 &&
+                            kept->dot(h.to_target) < 0.0;
+    if (kept && !walks_away) {
       h.heading = *kept;
     } else if (m_.footfalls > 0) {
       // Walking on would meet a wall (turned away from the route for others, say): stand, and
@@ -192,6 +201,7 @@ void Walker::LetGoPassedObstacles(const record::RootKey& root, const Heading& h)
 bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) {
   steering::StepAmongOthersInput in;
   in.self.crowding = h.crowding;
+  in.self.stream = h.stream;
   in.self.to_go_m = route_.LeftToGo(root.position);
   in.self.position = root.position;
   in.self.facing = YawToDirection(root.yaw);

@@ -44,9 +44,21 @@ double CrowdingAt(double density, const SocialConfig& config) {
   return std::clamp((density - config.crowd_density_low) / span, 0.0, 1.0);
 }
 
-double Crowding(const Vec2& position, std::span<const Neighbour> neighbours,
+double StreamDensity(const Vec2& position, const Vec2& facing,
+                     std::span<const Neighbour> neighbours) {
+  int near = 1;
+  for (const Neighbour& n : neighbours) {
+    if (n.present && n.facing.dot(facing) >= kSameWayCosine &&
+        (n.position - position).squaredNorm() <= kDensityRadiusM * kDensityRadiusM) {
+      ++near;
+    }
+  }
+  return near / (kPi * kDensityRadiusM * kDensityRadiusM);
+}
+
+double Crowding(const Vec2& position, const Vec2& facing, std::span<const Neighbour> neighbours,
                 const SocialConfig& config) {
-  return CrowdingAt(LocalDensity(position, neighbours), config);
+  return CrowdingAt(StreamDensity(position, facing, neighbours), config);
 }
 
 double FreeDistanceAhead(const Vec2& position, const Vec2& direction, double radius,
@@ -117,6 +129,17 @@ namespace {
 
 // A body's depth (chest to back, with the arms' swing) over its shoulder width. [ratio]
 constexpr double kBodyDepthOverWidth = 0.6;
+// Up to this crowding walkers keep their shoulders' width from one another all round (as the
+// sparse step does); from it to a crowding of 1, one behind another comes closer, down to their
+// depth (a queue packed in).
+constexpr double kApartUpToCrowding = 0.75;
+
+// How close one body comes to another along its facing, as a fraction of their half widths
+// together, at `crowding`. [ratio]
+double DepthRatio(double crowding) {
+  const double packed = std::clamp((crowding - kApartUpToCrowding) / (1.0 - kApartUpToCrowding), 0.0, 1.0);
+  return 1.0 - packed * (1.0 - kBodyDepthOverWidth);
+}
 // How far, beyond a step's own length, a crossing walker is looked for. [m]
 constexpr double kCrossingReachM = 2.0;
 // One whose centre is off a walker's line by this much of the two bodies' reach is beside it.
@@ -139,15 +162,15 @@ Vec2 StopPoint(const Neighbour& n) {
 // How far a walker can walk along `direction` before its body touches that of a neighbour at `q`
 // facing `facing`; infinity when it never would. Bodies are shallower than they are wide: the two
 // together are taken as an ellipse round the neighbour, `reach` (the sum of the half widths)
-// across its facing and kBodyDepthOverWidth of that along it, so one behind the other come closer
+// across its facing and `depth_ratio` of that along it (DepthRatio), so one behind the other come closer
 // than two side by side. Touching already, any way that does not press further in is free (the
 // bodies slide past each other); one that does has no room. [m]
-double RoomTo(const Vec2& position, const Vec2& direction, double reach, const Vec2& q,
-              const Vec2& facing) {
+double RoomTo(const Vec2& position, const Vec2& direction, double reach, double depth_ratio,
+              const Vec2& q, const Vec2& facing) {
   const Vec2 p = q - position;
   const Vec2 u = facing;
   const Vec2 v = LeftOf(facing);
-  const double along_axis = kBodyDepthOverWidth * reach;
+  const double along_axis = depth_ratio * reach;
   const double pu = p.dot(u) / along_axis;
   const double pv = p.dot(v) / reach;
   const double du = direction.dot(u) / along_axis;
@@ -171,7 +194,7 @@ struct Room {
 };
 
 Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, double to_go_m,
-               double press, std::span<const Neighbour> neighbours) {
+               double press, double depth_ratio, std::span<const Neighbour> neighbours) {
   Room room;
   for (const Neighbour& n : neighbours) {
     if (!n.present) continue;
@@ -189,9 +212,10 @@ Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, doubl
       }
     }
     const double reach = press * (radius + n.radius);
-    room.now = std::min(room.now, RoomTo(position, direction, reach, n.position, n.facing));
-    room.stopped =
-        std::min(room.stopped, RoomTo(position, direction, reach, StopPoint(n), n.facing));
+    room.now =
+        std::min(room.now, RoomTo(position, direction, reach, depth_ratio, n.position, n.facing));
+    room.stopped = std::min(
+        room.stopped, RoomTo(position, direction, reach, depth_ratio, StopPoint(n), n.facing));
   }
   return room;
 }
@@ -205,7 +229,7 @@ bool CrossesSomeone(const SocialWalker& self, const Vec2& chord, double speed, d
   for (const Neighbour& n : neighbours) {
     if (!n.present) continue;
     const Vec2 p = n.position - self.position;
-    const double depths = kBodyDepthOverWidth * self.press * (self.radius + n.radius);
+    const double depths = DepthRatio(self.crowding) * self.press * (self.radius + n.radius);
     const double horizon = step_s + kCrossingReachM / std::max(speed, 1e-6);
     if (p.squaredNorm() > horizon * horizon * 4.0 + 1.0) continue;  // Too far to meet.
     if (p.squaredNorm() <= depths * depths) continue;  // Already that close: the room decides.
@@ -225,6 +249,7 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
                              FunctionRef<bool(const Vec2&)> is_clear) {
   const Vec2& preferred = self.preferred;
   const double yaw = DirectionToYaw(preferred);
+  const double depth_ratio = DepthRatio(self.crowding);
   SocialChoice best;
   best.heading = preferred;
   best.stop = true;
@@ -241,9 +266,10 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
     const Vec2 bisector = self.facing + direction;
     const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
     const Room along_chord =
-        RoomAhead(self.position, chord, self.radius, self.to_go_m, self.press, neighbours);
+        RoomAhead(self.position, chord, self.radius, self.to_go_m, self.press, depth_ratio, neighbours);
     const Room along_heading =
-        RoomAhead(self.position, direction, self.radius, self.to_go_m, self.press, neighbours);
+        RoomAhead(self.position, direction, self.radius, self.to_go_m, self.press, depth_ratio,
+                  neighbours);
     const double room_now = std::min(along_chord.now, along_heading.now);
     const double room_stopped = std::min(along_chord.stopped, along_heading.stopped);
     for (const double pace : kCrowdPaces) {
@@ -283,12 +309,12 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     any = any || (n.present && (n.position - position).squaredNorm() <= range2);
   }
   if (!any) return choice;
-  if (self.crowding >= config.dense_crowding) {
+  if (self.stream >= config.dense_crowding) {
     return ChooseCrowdStep(self, neighbours, max_turn_rad, config, is_clear);
   }
 
   // How crowded it is around: what the walker accepts near others shrinks with it.
-  const double crowding = self.crowding;
+  const double crowding = self.stream;
   const double accepted = 1.0 - crowding;
   const double contact_margin = config.contact_margin_m * accepted;
   const double personal_space = config.personal_space_m * accepted;

@@ -23,6 +23,7 @@ SocialWalker PackedWalker(double to_go_m = 10.0) {
   w.radius = 0.23;
   w.step_time_s = 0.53;
   w.crowding = 1.0;
+  w.stream = 1.0;
   w.to_go_m = to_go_m;
   return w;
 }
@@ -117,9 +118,26 @@ TEST(Crowding, GrowsWithTheDensityAround) {
   }
   around.push_back(StandingAt({5.0, 0.0}));  // Too far to count.
   EXPECT_NEAR(LocalDensity({0.0, 0.0}, around), 9.0 / kPi, 1e-12);
-  EXPECT_EQ(Crowding({0.0, 0.0}, {}, config), 0.0);
-  EXPECT_EQ(Crowding({0.0, 0.0}, around, config), 1.0);
+  const Vec2 east{1.0, 0.0};
+  EXPECT_EQ(Crowding({0.0, 0.0}, east, {}, config), 0.0);
+  EXPECT_EQ(Crowding({0.0, 0.0}, east, around, config), 1.0);
   EXPECT_NEAR(CrowdingAt(1.5, config), 0.5, 1e-12);
+}
+
+// A stream is made of those going the walker's way: the same eight, half of them coming the other
+// way, crowd it half as much.
+TEST(Crowding, CountsThoseGoingTheSameWay) {
+  std::vector<Neighbour> around;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2.0 * kPi * i / 8.0;
+    Neighbour n = StandingAt({0.6 * std::cos(a), 0.6 * std::sin(a)});
+    n.facing = i % 2 == 0 ? Vec2(1.0, 0.0) : Vec2(-1.0, 0.0);
+    around.push_back(n);
+  }
+  EXPECT_NEAR(StreamDensity({0.0, 0.0}, {1.0, 0.0}, around), 5.0 / kPi, 1e-12);
+  EXPECT_NEAR(StreamDensity({0.0, 0.0}, {-1.0, 0.0}, around), 5.0 / kPi, 1e-12);
+  // Crossing their way (facing north), it is in no stream of theirs.
+  EXPECT_NEAR(StreamDensity({0.0, 0.0}, {0.0, 1.0}, around), 1.0 / kPi, 1e-12);
 }
 
 TEST(StepTimeAtPace, KeepsTheWalkRatioThenASteadyCadence) {

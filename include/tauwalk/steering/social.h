@@ -49,8 +49,8 @@ struct SocialConfig {
   // Slowest step a walker takes to follow the one ahead in a crowd, as a fraction of its preferred
   // speed; with less room ahead than that it stops. [fraction] (0, 1]
   double slowest_following_fraction = 0.1;
-  // From this crowding on (Crowding), a walker steps as people packed in a crowd do
-  // (ChooseCrowdStep). [fraction] [0, 1]
+  // From this crowding on, a walker is packed in: in a stream (SocialWalker::stream) it steps as
+  // people packed in a crowd do (ChooseCrowdStep). [fraction] [0, 1]
   double dense_crowding = 0.5;
 };
 
@@ -111,8 +111,16 @@ double LocalDensity(const Vec2& position, std::span<const Neighbour> neighbours)
 // How crowded it is for a walker at `density`: 0 at and below crowd_density_low, 1 at and above
 // crowd_density_high, linear between. [fraction]
 double CrowdingAt(double density, const SocialConfig& config);
-// The same at `position` among `neighbours`.
-double Crowding(const Vec2& position, std::span<const Neighbour> neighbours,
+// Those going the same way as one facing `facing` (within kSameWayCosine of it) make a stream;
+// people per square metre of it within kDensityRadiusM of `position`, the walker included. (Those
+// crossing or coming the other way are met one by one, as in the open.) [1/m^2]
+inline constexpr double kSameWayCosine = 0.5;
+double StreamDensity(const Vec2& position, const Vec2& facing,
+                     std::span<const Neighbour> neighbours);
+
+// How crowded it is for a walker at `position` facing `facing` among `neighbours`: CrowdingAt its
+// StreamDensity.
+double Crowding(const Vec2& position, const Vec2& facing, std::span<const Neighbour> neighbours,
                 const SocialConfig& config);
 
 // How far a walker at `position` can walk along the unit `direction` before a disc of `radius`
@@ -151,8 +159,14 @@ struct SocialWalker {
   // It is setting off from standing: it waits for those walking by, whichever way they turn next
   // toward where they are going. (They, seeing it stand, cannot foresee it.)
   bool setting_off = false;
-  // How crowded it is around it (Crowding). [fraction] [0, 1]
+  // How crowded it is around it, by everyone (CrowdingAt its LocalDensity): packed in, it does
+  // not look for a way out but waits, and presses in. [fraction] [0, 1]
   double crowding = 0.0;
+  // How crowded it is by those going its way (Crowding): packed in a stream (from
+  // SocialConfig::dense_crowding on) it steps as ChooseCrowdStep does, and what it accepts near
+  // others shrinks with it; others crossing or coming the other way it meets as in the open.
+  // [fraction] [0, 1]
+  double stream = 0.0;
   double to_go_m = 0.0;  // As Neighbour::to_go_m. [m]
   // Packed in and kept waiting, people press in: the bodies' reach is taken as this fraction of
   // their half widths. [fraction] (0, 1]
