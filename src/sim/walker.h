@@ -35,6 +35,9 @@ inline constexpr double kLandingReachSteps = 0.5;
 // speed (about 0.6 m/s^2 at 1.3 m/s): a walker gathers speed over steps, and so can be foreseen.
 // [fraction]
 inline constexpr double kSpeedUpPerStep = 0.25;
+// Packed in a stream (steering::SocialWalker::stream), people keep up with the one ahead as it
+// moves off, on shorter, quicker steps (body::kLongestPackedStepTimeS): up to this. [fraction]
+inline constexpr double kSpeedUpPerStepInStream = 0.45;
 // At most this many neighbours, the nearest, are weighed for a step: people attend to those
 // around them, not to a whole crowd (RVO2 weighs 10 by default, DetourCrowd 6). No SteerSuite
 // case of up to 20 agents has more.

@@ -209,7 +209,11 @@ bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) 
   in.self.radius = body_.half_width();
   in.self.step_time_s = body_.step_time;
   in.self.setting_off = m_.footfalls == 0;
-  in.self.fastest_fraction = std::clamp(root.speed / body_.speed + kSpeedUpPerStep,
+  // Packed in a stream, people keep up with the one ahead as it moves off (shorter steps,
+  // quicker to speed).
+  const double speed_up =
+      h.stream >= config_.social.dense_crowding ? kSpeedUpPerStepInStream : kSpeedUpPerStep;
+  in.self.fastest_fraction = std::clamp(root.speed / body_.speed + speed_up,
                                         config_.social.min_speed_fraction, 1.0);
   in.self.stop_distance_m = kLandingReachSteps * body_.step_length;
   if (route_.on_last_leg()) {
@@ -312,6 +316,10 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
   stride.speed = v;
   stride.reach = reach;
   double step_length = nominal;  // Along `heading`, from the planted foot. [m]
+  // Paced by others packed in a stream, steps keep nearly the normal cadence (body.h).
+  const double longest_step_s = h.stream >= config_.social.dense_crowding
+                                    ? body::kLongestPackedStepTimeS
+                                    : body::kLongestStepTimeS;
 
   const Vec2& destination = route_.destination();
   const double goal_along = (destination - root.position).dot(heading);
@@ -346,7 +354,7 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
     // the reach, so the first foot lands one step ahead of the stance: a normal one, or among
     // others one as short as the pace they leave room for (at the walk ratio, below).
     if (h.paced_by_others) {
-      stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
+      stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction, longest_step_s);
       const double first_step = h.speed_fraction * v * stride.duration;
       stride.reach = kLandingReachSteps * first_step;
       stride.speed = (first_step - stride.reach) / stride.duration;
@@ -360,7 +368,7 @@ Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const
     // longest step, its foot landing half of it ahead of the pelvis.
     stride.speed = h.speed_fraction * v;
     if (h.paced_by_others) {
-      stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction);
+      stride.duration = body::StepTimeAtPace(body_.step_time, h.speed_fraction, longest_step_s);
       step_length = stride.speed * stride.duration;
       stride.reach = kLandingReachSteps * step_length;
     } else {

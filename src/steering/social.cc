@@ -202,12 +202,15 @@ Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, doubl
     // waits behind. (Each may have the other a little ahead, side by side, both heading for one
     // door; an order both agree on leaves no ring of walkers each waiting for the next.) Not so
     // for one coming the other way.
-    // Only one beside: one in front is in the way, whatever the order.
+    // Only one beside (well off its line, or more to its side than ahead: shoulder to shoulder):
+    // one in front is in the way, whatever the order.
     if (n.facing.dot(direction) > 0.0 && n.to_go_m > to_go_m) {
       const Vec2 p = n.position - position;
       const double reach = radius + n.radius;
       const double along = p.dot(direction);
-      if (p.squaredNorm() - along * along >= kBesideOverReach * kBesideOverReach * reach * reach) {
+      const double lateral2 = p.squaredNorm() - along * along;
+      if (lateral2 >= kBesideOverReach * kBesideOverReach * reach * reach ||
+          along * along < lateral2) {
         continue;
       }
     }
@@ -278,11 +281,14 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
       const double slow = 1.0 - fraction;
       const double cost = turn_cost + config.slow_weight * slow * slow;
       if (cost >= best_cost) break;  // Slower paces only cost more.
-      const double step_s = body::StepTimeAtPace(self.step_time_s, fraction);
+      const double step_s =
+          body::StepTimeAtPace(self.step_time_s, fraction, body::kLongestPackedStepTimeS);
       // The step, and the closing step that could follow it (half of it), must fit in the room
       // ahead along its chord and its heading; and the pace keeps the time gap to the one ahead.
       const double needed = 1.5 * fraction * self.speed * step_s;
-      if (needed > room_stopped || fraction * self.speed * config.time_gap_s > room_now) continue;
+      if (needed > room_stopped || fraction * self.speed * config.time_gap_s > room_now) {
+        continue;
+      }
       if (CrossesSomeone(self, chord, fraction * self.speed, step_s, neighbours)) continue;
       best_cost = cost;
       best.heading = direction;

@@ -139,6 +139,12 @@ std::optional<Vec2> KeepClearOfPlanned(const world::World& world, const Vec2& po
   const Vec2 squeezed = ChooseHeading(world, planned, position, current, heading, look_ahead_m,
                                       body, squeezed_config, &clear);
   if (clear) return squeezed;
+  // Squeezed in at a corner (a door's frame, with others all round): no straight way clears it
+  // for long, but the next step may, and the one after turns on round it.
+  const Vec2 next_step = ChooseHeading(world, planned, position, current, heading,
+                                       std::min(look_ahead_m, body.step_length), body,
+                                       squeezed_config, &clear);
+  if (clear) return next_step;
   return std::nullopt;
 }
 

@@ -56,7 +56,8 @@ TEST(ChooseCrowdStep, FollowsTheOneAheadAtAPaceSetByTheGap) {
   EXPECT_LT(near.speed_fraction, far.speed_fraction);
   EXPECT_LT(close.speed_fraction, near.speed_fraction);
   const double step_m = close.speed_fraction * 1.35 *
-                        body::StepTimeAtPace(0.53, close.speed_fraction);
+                        body::StepTimeAtPace(0.53, close.speed_fraction,
+                                             body::kLongestPackedStepTimeS);
   EXPECT_LE(1.5 * step_m, 0.6 - 0.6 * 0.46 + 1e-9);
 }
 
@@ -100,12 +101,13 @@ TEST(ChooseCrowdStep, TouchingBodiesSlidePastEachOther) {
 }
 
 TEST(ChooseCrowdStep, TurnsToWhereThereIsRoom) {
-  // Blocked straight ahead but free to the side: a turned step rather than a stop.
-  const std::vector<Neighbour> ahead = {StandingAt({0.4, 0.0})};
+  // One standing just ahead and a little to its left leaves room straight on for a shuffle only;
+  // turned to the right, a walker packed in steps on faster, and that costs less.
+  const std::vector<Neighbour> ahead = {StandingAt({0.35, 0.3})};
   const SocialChoice c =
       ChooseCrowdStep(PackedWalker(), ahead, DegToRad(60), SocialConfig{}, kAllClear);
   ASSERT_FALSE(c.stop);
-  EXPECT_GT(std::abs(c.heading.y()), 0.2);
+  EXPECT_LT(c.heading.y(), -0.2);
 }
 
 TEST(Crowding, GrowsWithTheDensityAround) {

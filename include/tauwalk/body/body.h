@@ -39,14 +39,18 @@ inline constexpr double kBallFromHeelRatio = 0.72;   // of foot length
 // only (Sekiya & Nagasaki 1998, human-locomotion-data.md section 3); below, shuffling in a crowd,
 // steps shorten at a cadence of no fewer than ~75 steps a minute. [s]
 inline constexpr double kLongestStepTimeS = 0.65;
+// Packed in a stream of others, people shuffle on at nearly their normal cadence, shortening
+// their steps as the one ahead lets them (step frequency changes little with speed in single
+// file: Jelic et al. 2012). [s]
+inline constexpr double kLongestPackedStepTimeS = 0.45;
 
 // How long a step at `fraction` of the normal speed lasts, for a normal step of `step_time_s`:
-// the walk ratio's step_time_s / sqrt(fraction), but no longer than kLongestStepTimeS (nor shorter
-// than the normal step). Its length is fraction x speed x that. [s]
-inline double StepTimeAtPace(double step_time_s, double fraction) {
+// the walk ratio's step_time_s / sqrt(fraction), but no longer than `longest_s` (nor shorter than
+// the normal step). Its length is fraction x speed x that. [s]
+inline double StepTimeAtPace(double step_time_s, double fraction,
+                             double longest_s = kLongestStepTimeS) {
   const double walk_ratio_s = step_time_s / std::sqrt(fraction);
-  return walk_ratio_s <= kLongestStepTimeS ? walk_ratio_s
-                                           : std::max(step_time_s, kLongestStepTimeS);
+  return walk_ratio_s <= longest_s ? walk_ratio_s : std::max(step_time_s, longest_s);
 }
 
 struct Body {

@@ -37,8 +37,9 @@ struct SocialConfig {
   double contact_margin_m = 0.10;  // [m] [0, 1]
   // Following: a step's speed is at most the free distance ahead along its heading (to where the
   // body would touch the nearest one in front, as they stand now) over this time gap, as in the
-  // collision-free speed model of Tordeux, Chraibi & Seyfried 2016 (T ~ 1 s); with a body's depth
-  // it gives the ~1.3 s headway within a lane of Hoogendoorn & Daamen 2005. [s] (0, 5]
+  // collision-free speed model of Tordeux, Chraibi & Seyfried 2016 (who fit T ~ 1 s); with a
+  // body's depth it gives about the 1.3 s headway within a lane of Hoogendoorn & Daamen 2005.
+  // [s] (0, 5]
   double time_gap_s = 0.5;
   // What people accept near others shrinks with the density around them: from crowd_density_low
   // to crowd_density_high the personal space, the contact margin and the reaction time shrink
