@@ -110,13 +110,17 @@ Vec2 RouteFollower::FurthestVisible(const Vec2& position, double within_m,
   return Target(position);
 }
 
-void RouteFollower::PassCorners(const Vec2& position, double waypoint_radius_m) {
+void RouteFollower::PassCorners(const Vec2& position, double waypoint_radius_m,
+                                FunctionRef<bool(const Vec2&)>* sees) {
   const auto passed = [&](std::size_t i) {
     const Vec2& corner = waypoints_[i];
     const Vec2 from_corner = position - corner;
-    if (from_corner.norm() <= waypoint_radius_m) return true;
-    if (is_scene_waypoint_[i] || from_corner.norm() > kCornerPassedWithinM) return false;
     const Vec2 next = i + 1 < waypoints_.size() ? waypoints_[i + 1] : destination_;
+    if (from_corner.norm() <= waypoint_radius_m &&
+        (is_scene_waypoint_[i] || sees == nullptr || (*sees)(next))) {
+      return true;
+    }
+    if (is_scene_waypoint_[i] || from_corner.norm() > kCornerPassedWithinM) return false;
     return from_corner.dot(next - corner) > 0.0;
   };
   const std::size_t before = next_waypoint_;

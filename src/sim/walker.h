@@ -163,6 +163,9 @@ class Walker {
   // Where the route has the walker head from `position`: its pursuit point, or, packed in a
   // crowd, the furthest corner it can walk to straight.
   Vec2 RouteTarget(const Vec2& position, double crowding);
+  // Whether the walker can walk straight from `from` to `to`, keeping the route's clearance (as a
+  // crowd at `crowding` has it) from what the route was planned around.
+  bool StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding);
   // The step among the others; false when the walker stands waiting instead.
   bool StepAmongOthers(double t, const record::RootKey& root, Heading& h);
   // The others weighed for the coming step, added to work_->neighbours.

@@ -56,12 +56,21 @@ void Walker::PlanNextStep(double t) {
     End(t, record::EndReason::kTimeLimit);
     return;
   }
-  route_.PassCorners(root.position, config_.steering.waypoint_radius_m);
   work_->neighbours.clear();
   if (m_.phase == Phase::kWalking) GatherNeighbours(root);
   const std::span<const steering::Neighbour> around = work_->neighbours;
-  Heading h = ChooseHeading(
-      root, steering::CrowdingAt(steering::LocalDensity(root.position, around), config_.social));
+  const double crowding =
+      steering::CrowdingAt(steering::LocalDensity(root.position, around), config_.social);
+  if (setup_.routed && crowding >= config_.social.dense_crowding) {
+    const auto visible = [&](const Vec2& point) {
+      return StraightWayIsClear(root.position, point, crowding);
+    };
+    FunctionRef<bool(const Vec2&)> sees(visible);
+    route_.PassCorners(root.position, config_.steering.waypoint_radius_m, &sees);
+  } else {
+    route_.PassCorners(root.position, config_.steering.waypoint_radius_m);
+  }
+  Heading h = ChooseHeading(root, crowding);
   h.stream = steering::Crowding(root.position, YawToDirection(root.yaw), around, config_.social);
   // Other walkers: the step turns or shortens to keep clear of them, unless a crossing is being
   // timed (its steps are fixed by the obstacle) or the walk is starting or ending.
@@ -154,21 +163,23 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
 
 Vec2 Walker::RouteTarget(const Vec2& position, double crowding) {
   if (!setup_.routed || crowding < config_.social.dense_crowding) return route_.Target(position);
-  // Packed in, the way straight to a corner further on, or to the goal itself, keeping the
-  // route's clearance (as the crowd has it) from what the route was planned around.
-  const steering::SteeringConfig clearance = steering::InCrowd(setup_.along_route, crowding);
-  std::vector<ObstacleId>& planned = work_->planned_ids;
+  // Packed in, the way straight to a corner further on, or to the goal itself.
   const auto visible = [&](const Vec2& corner) {
-    const Vec2 way = corner - position;
-    const double length = way.norm();
-    if (length < 1e-6) return true;
-    world_.QueryDisc(position + 0.5 * way,
-                     0.5 * length + body_.half_width() + clearance.side_clearance_m + 1.0, planned);
-    std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
-    return steering::PathIsClear(world_, planned, position, way / length, length, body_,
-                                 clearance);
+    return StraightWayIsClear(position, corner, crowding);
   };
   return route_.FurthestVisible(position, kFurthestVisibleM, visible);
+}
+
+bool Walker::StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding) {
+  const steering::SteeringConfig clearance = steering::InCrowd(setup_.along_route, crowding);
+  std::vector<ObstacleId>& planned = work_->planned_ids;
+  const Vec2 way = to - from;
+  const double length = way.norm();
+  if (length < 1e-6) return true;
+  world_.QueryDisc(from + 0.5 * way,
+                   0.5 * length + body_.half_width() + clearance.side_clearance_m + 1.0, planned);
+  std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
+  return steering::PathIsClear(world_, planned, from, way / length, length, body_, clearance);
 }
 
 void Walker::LetGoPassedObstacles(const record::RootKey& root, const Heading& h) {

@@ -140,9 +140,12 @@ std::optional<Vec2> KeepClearOfPlanned(const world::World& world, const Vec2& po
                                       body, squeezed_config, &clear);
   if (clear) return squeezed;
   // Squeezed in at a corner (a door's frame, with others all round): no straight way clears it
-  // for long, but the next step may, and the one after turns on round it.
+  // for long, but the next step may, and the one after turns on round it. The way checked is the
+  // step, the closing step that may follow it, and the body's reach ahead of its pelvis (a path
+  // is checked along its centre line and to its sides only).
+  const double next_steps_m = 1.5 * body.step_length + body.half_width() + kPlanningSlackM;
   const Vec2 next_step = ChooseHeading(world, planned, position, current, heading,
-                                       std::min(look_ahead_m, body.step_length), body,
+                                       std::min(look_ahead_m, next_steps_m), body,
                                        squeezed_config, &clear);
   if (clear) return next_step;
   return std::nullopt;

@@ -51,7 +51,12 @@ class RouteFollower {
   // Moves on past the corners the walker at `position` has passed: a corner within
   // `waypoint_radius_m`, or a route corner (where the turn can be too sharp to come that close)
   // once it is past it on the way to the next and near it. Scene waypoints must be visited.
-  void PassCorners(const Vec2& position, double waypoint_radius_m);
+  // `sees`, when given (packed in a crowd, where a walker is pushed near a route corner from any
+  // side: a door's corner from in front of the wall beside it), says whether the walker can walk
+  // straight to a point: a route corner within the radius is passed only once the corner after it
+  // is in view.
+  void PassCorners(const Vec2& position, double waypoint_radius_m,
+                   FunctionRef<bool(const Vec2&)>* sees = nullptr);
 
   // Plans the leg to the next scene waypoint (or the destination) again from `from`, once others
   // have pushed the walker off its route. The old route stands when no new one reaches.
