@@ -110,8 +110,17 @@ Vec2 RouteFollower::FurthestVisible(const Vec2& position, double within_m,
   return Target(position);
 }
 
+void RouteFollower::PassCorners(const Vec2& position, double waypoint_radius_m) {
+  PassCornersSeeing(position, waypoint_radius_m, nullptr);
+}
+
 void RouteFollower::PassCorners(const Vec2& position, double waypoint_radius_m,
-                                FunctionRef<bool(const Vec2&)>* sees) {
+                                FunctionRef<bool(const Vec2&)> sees) {
+  PassCornersSeeing(position, waypoint_radius_m, &sees);
+}
+
+void RouteFollower::PassCornersSeeing(const Vec2& position, double waypoint_radius_m,
+                                      const FunctionRef<bool(const Vec2&)>* sees) {
   const auto passed = [&](std::size_t i) {
     const Vec2& corner = waypoints_[i];
     const Vec2 from_corner = position - corner;

@@ -65,8 +65,7 @@ void Walker::PlanNextStep(double t) {
     const auto visible = [&](const Vec2& point) {
       return StraightWayIsClear(root.position, point, crowding);
     };
-    FunctionRef<bool(const Vec2&)> sees(visible);
-    route_.PassCorners(root.position, config_.steering.waypoint_radius_m, &sees);
+    route_.PassCorners(root.position, config_.steering.waypoint_radius_m, visible);
   } else {
     route_.PassCorners(root.position, config_.steering.waypoint_radius_m);
   }

@@ -1,11 +1,11 @@
 #include "tauwalk/steering/social.h"
 
-#include "tauwalk/body/body.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+
+#include "tauwalk/body/body.h"
 
 namespace tauwalk::steering {
 namespace {
@@ -28,14 +28,26 @@ constexpr std::array<double, 4> kSpeedSteps = {1.0, 0.8, 0.6, 0.0};  // 0: the s
 
 }  // namespace
 
-double LocalDensity(const Vec2& position, std::span<const Neighbour> neighbours) {
+namespace {
+
+// People per square metre within kDensityRadiusM of `position`: the walker and the present
+// neighbours there that `counts`. [1/m^2]
+template <typename Counts>
+double DensityOf(const Vec2& position, std::span<const Neighbour> neighbours, Counts counts) {
   int near = 1;
   for (const Neighbour& n : neighbours) {
-    if (n.present && (n.position - position).squaredNorm() <= kDensityRadiusM * kDensityRadiusM) {
+    if (n.present && (n.position - position).squaredNorm() <= kDensityRadiusM * kDensityRadiusM &&
+        counts(n)) {
       ++near;
     }
   }
   return near / (kPi * kDensityRadiusM * kDensityRadiusM);
+}
+
+}  // namespace
+
+double LocalDensity(const Vec2& position, std::span<const Neighbour> neighbours) {
+  return DensityOf(position, neighbours, [](const Neighbour&) { return true; });
 }
 
 double CrowdingAt(double density, const SocialConfig& config) {
@@ -46,14 +58,8 @@ double CrowdingAt(double density, const SocialConfig& config) {
 
 double StreamDensity(const Vec2& position, const Vec2& facing,
                      std::span<const Neighbour> neighbours) {
-  int near = 1;
-  for (const Neighbour& n : neighbours) {
-    if (n.present && n.facing.dot(facing) >= kSameWayCosine &&
-        (n.position - position).squaredNorm() <= kDensityRadiusM * kDensityRadiusM) {
-      ++near;
-    }
-  }
-  return near / (kPi * kDensityRadiusM * kDensityRadiusM);
+  return DensityOf(position, neighbours,
+                   [&](const Neighbour& n) { return n.facing.dot(facing) >= kSameWayCosine; });
 }
 
 double Crowding(const Vec2& position, const Vec2& facing, std::span<const Neighbour> neighbours,
@@ -137,7 +143,8 @@ constexpr double kApartUpToCrowding = 0.75;
 // How close one body comes to another along its facing, as a fraction of their half widths
 // together, at `crowding`. [ratio]
 double DepthRatio(double crowding) {
-  const double packed = std::clamp((crowding - kApartUpToCrowding) / (1.0 - kApartUpToCrowding), 0.0, 1.0);
+  const double packed =
+      std::clamp((crowding - kApartUpToCrowding) / (1.0 - kApartUpToCrowding), 0.0, 1.0);
   return 1.0 - packed * (1.0 - kBodyDepthOverWidth);
 }
 // How far, beyond a step's own length, a crossing walker is looked for. [m]
@@ -162,9 +169,9 @@ Vec2 StopPoint(const Neighbour& n) {
 // How far a walker can walk along `direction` before its body touches that of a neighbour at `q`
 // facing `facing`; infinity when it never would. Bodies are shallower than they are wide: the two
 // together are taken as an ellipse round the neighbour, `reach` (the sum of the half widths)
-// across its facing and `depth_ratio` of that along it (DepthRatio), so one behind the other come closer
-// than two side by side. Touching already, any way that does not press further in is free (the
-// bodies slide past each other); one that does has no room. [m]
+// across its facing and `depth_ratio` of that along it (DepthRatio), so one behind the other come
+// closer than two side by side. Touching already, any way that does not press further in is free
+// (the bodies slide past each other); one that does has no room. [m]
 double RoomTo(const Vec2& position, const Vec2& direction, double reach, double depth_ratio,
               const Vec2& q, const Vec2& facing) {
   const Vec2 p = q - position;
@@ -229,11 +236,12 @@ Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, doubl
 bool CrossesSomeone(const SocialWalker& self, const Vec2& chord, double speed, double step_s,
                     std::span<const Neighbour> neighbours) {
   const std::array<Leg, 2> own = {Leg{speed * chord, step_s}, Leg{Vec2::Zero()}};
+  const double depth_ratio = DepthRatio(self.crowding);
+  const double horizon = step_s + kCrossingReachM / std::max(speed, 1e-6);
   for (const Neighbour& n : neighbours) {
     if (!n.present) continue;
     const Vec2 p = n.position - self.position;
-    const double depths = DepthRatio(self.crowding) * self.press * (self.radius + n.radius);
-    const double horizon = step_s + kCrossingReachM / std::max(speed, 1e-6);
+    const double depths = depth_ratio * self.press * (self.radius + n.radius);
     if (p.squaredNorm() > horizon * horizon * 4.0 + 1.0) continue;  // Too far to meet.
     if (p.squaredNorm() <= depths * depths) continue;  // Already that close: the room decides.
     const Leg walking_on{n.velocity};
@@ -268,11 +276,13 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
     // The pelvis covers the step along the chord between the way it faces and the new heading.
     const Vec2 bisector = self.facing + direction;
     const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : direction;
-    const Room along_chord =
-        RoomAhead(self.position, chord, self.radius, self.to_go_m, self.press, depth_ratio, neighbours);
-    const Room along_heading =
-        RoomAhead(self.position, direction, self.radius, self.to_go_m, self.press, depth_ratio,
-                  neighbours);
+    const auto room_along = [&](const Vec2& way) {
+      return RoomAhead(self.position, way, self.radius, self.to_go_m, self.press, depth_ratio,
+                       neighbours);
+    };
+    const Room along_chord = room_along(chord);
+    // Turning on from the way it faces, the chord is a way of its own; walking on, the same one.
+    const Room along_heading = chord == direction ? along_chord : room_along(direction);
     const double room_now = std::min(along_chord.now, along_heading.now);
     const double room_stopped = std::min(along_chord.stopped, along_heading.stopped);
     for (const double pace : kCrowdPaces) {
@@ -371,9 +381,9 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       const double personal = std::max(self.radius + n.radius + personal_space, contact);
       // Inside the other's personal space already, the energy goes by the time until the bodies
       // touch, so that the way out still costs less than the way in.
-      const double tau = TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s,
-                                                 distance2 > personal * personal ? personal
-                                                                                 : contact);
+      const double tau =
+          TimeToCollisionStopping(p, velocity, stands_s, n.velocity, n.stands_in_s,
+                                  distance2 > personal * personal ? personal : contact);
       *least_tau = std::min(*least_tau, tau);
       if (tau < config.max_tau_s) energy += InteractionEnergy(tau, config);
       if (base + energy >= give_up_above) return base + energy;
@@ -446,9 +456,9 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
     const Vec2 direction = turn_deg == 0.0 ? preferred : YawToDirection(yaw + turn);
     if (turn_deg != 0.0 && !is_clear(direction)) continue;
     // Following: no faster than the room ahead that way allows; with too little, no step.
-    const double room = FreeDistanceAhead(position, direction, self.radius + contact_margin,
-                                          neighbours) /
-                        (config.time_gap_s * self.speed);
+    const double room =
+        FreeDistanceAhead(position, direction, self.radius + contact_margin, neighbours) /
+        (config.time_gap_s * self.speed);
     const double top = std::min(self.fastest_fraction, room);
     const bool room_to_step = top >= config.slowest_following_fraction;
     double last_fraction = -1.0;

@@ -51,12 +51,13 @@ class RouteFollower {
   // Moves on past the corners the walker at `position` has passed: a corner within
   // `waypoint_radius_m`, or a route corner (where the turn can be too sharp to come that close)
   // once it is past it on the way to the next and near it. Scene waypoints must be visited.
-  // `sees`, when given (packed in a crowd, where a walker is pushed near a route corner from any
-  // side: a door's corner from in front of the wall beside it), says whether the walker can walk
-  // straight to a point: a route corner within the radius is passed only once the corner after it
-  // is in view.
+  void PassCorners(const Vec2& position, double waypoint_radius_m);
+  // The same for a walker packed in a crowd, pushed near a route corner from any side (a door's
+  // corner from in front of the wall beside it): a route corner within the radius is passed only
+  // once the corner after it is in view, `sees` saying whether the walker can walk straight to a
+  // point.
   void PassCorners(const Vec2& position, double waypoint_radius_m,
-                   FunctionRef<bool(const Vec2&)>* sees = nullptr);
+                   FunctionRef<bool(const Vec2&)> sees);
 
   // Plans the leg to the next scene waypoint (or the destination) again from `from`, once others
   // have pushed the walker off its route. The old route stands when no new one reaches.
@@ -91,6 +92,9 @@ class RouteFollower {
   std::size_t next_waypoint_ = 0;
   double tail_m_ = 0.0;  // From the corner headed for to the destination, along the route. [m]
   void MeasureTail();
+  // PassCorners, with `sees` null for a walker in the open.
+  void PassCornersSeeing(const Vec2& position, double waypoint_radius_m,
+                         const FunctionRef<bool(const Vec2&)>* sees);
   std::uint32_t route_version_ = 0;  // Counts the routes followed (Follow).
   // What ReplanFrom works in, kept so that planning anew allocates nothing.
   struct ReplanRoom {
