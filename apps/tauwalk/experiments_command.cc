@@ -33,9 +33,9 @@ namespace fs = std::filesystem;
 namespace ref = eval::crowd_reference;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kWidths[] = {0.8, 1.0, 1.2, 1.4, 1.6, 2.0, 2.5};   // [m]
-constexpr double kOneWayDensities[] = {0.5, 1.0, 2.0, 3.0, 4.0};    // [1/m²]
-constexpr double kTwoWayDensities[] = {0.5, 1.0, 2.0};              // [1/m²]
+constexpr double kWidths[] = {0.8, 1.0, 1.2, 1.4, 1.6, 2.0, 2.5};  // [m]
+constexpr double kOneWayDensities[] = {0.5, 1.0, 2.0, 3.0, 4.0};   // [1/m²]
+constexpr double kTwoWayDensities[] = {0.5, 1.0, 2.0};             // [1/m²]
 
 // A scene of an experiment and what its run gave.
 struct SceneRun {
@@ -46,6 +46,7 @@ struct SceneRun {
   eval::CrowdMeasures crowd;
   int actors = 0, arrived = 0;
   int samples_in_walls = 0;  // Trajectory samples with the pelvis inside an obstacle.
+  int walkers_in_walls = 0;  // Actors with any such sample.
   double end_s = 0.0;        // When the last actor stopped. [s]
   double wall_s = 0.0;       // Wall-clock time of the run. [s]
 };
@@ -87,14 +88,16 @@ double SteadyFlow(const SceneRun& run, std::string_view line) {
 double LastCrossing(const SceneRun& run) {
   double last = kNaN;
   for (const eval::LineFlow& l : run.crowd.lines) {
-    if (!l.times_s.empty()) last = std::isfinite(last) ? std::max(last, l.times_s.back()) : l.times_s.back();
+    if (!l.times_s.empty())
+      last = std::isfinite(last) ? std::max(last, l.times_s.back()) : l.times_s.back();
   }
   return last;
 }
 // People out: across every line, or across `exit` only (where one line follows another).
 int Crossings(const SceneRun& run, std::string_view exit = {}) {
   int n = 0;
-  for (const eval::LineFlow& l : run.crowd.lines) n += exit.empty() || l.id == exit ? l.crossings : 0;
+  for (const eval::LineFlow& l : run.crowd.lines)
+    n += exit.empty() || l.id == exit ? l.crossings : 0;
   return n;
 }
 std::string Out(const SceneRun& run, std::string_view exit = {}) {
@@ -144,8 +147,8 @@ std::vector<Row> JudgeBottleneck(const Experiment& e) {
                     Verdict(mae <= ref::kBottleneckMaxMeanError)});
     rows.push_back({"bottleneck", "J grows with b", grows ? "yes" : "no", "yes", Verdict(grows)});
   }
-  rows.push_back({"bottleneck", "everyone leaves the room", all_out ? "yes" : "no", "yes",
-                  Verdict(all_out)});
+  rows.push_back(
+      {"bottleneck", "everyone leaves the room", all_out ? "yes" : "no", "yes", Verdict(all_out)});
   return rows;
 }
 
@@ -171,8 +174,8 @@ std::vector<Row> JudgeOneWay(const Experiment& e) {
     std::string verdict = "-";
     for (const ref::SpeedBand& band : ref::kOneWaySpeedBands) {
       if (std::abs(band.density_per_m2 - set) > 1e-9) continue;
-      reference = fmt::format("{}-{} (±{})", F(band.lo), F(band.hi),
-                              F(ref::kCorridorSpeedTolerance));
+      reference =
+          fmt::format("{}-{} (±{})", F(band.lo), F(band.hi), F(ref::kCorridorSpeedTolerance));
       verdict = Verdict(std::isfinite(v) && v >= band.lo - ref::kCorridorSpeedTolerance &&
                         v <= band.hi + ref::kCorridorSpeedTolerance);
     }
@@ -184,8 +187,8 @@ std::vector<Row> JudgeOneWay(const Experiment& e) {
                     fmt::format("Weidmann {}", F(set * ref::WeidmannSpeed(set))), "-"});
   }
   if (e.runs.size() > 1) {
-    rows.push_back({"corridor-1way", "speed falls with density", falls ? "yes" : "no", "yes",
-                    Verdict(falls)});
+    rows.push_back(
+        {"corridor-1way", "speed falls with density", falls ? "yes" : "no", "yes", Verdict(falls)});
     rows.push_back({"corridor-1way", "peak specific flow [1/(m·s)]", F(peak),
                     fmt::format("{}-{}", F(ref::kOneWayPeakSpecificFlowLo, 1),
                                 F(ref::kOneWayPeakSpecificFlowHi, 1)),
@@ -206,13 +209,21 @@ std::vector<Row> JudgeTwoWay(const Experiment& e) {
     for (const ref::SpeedAtDensity& p : ref::kZhang2012TwoWay) {
       if (std::abs(p.density_per_m2 - set) < 1e-9) zhang = p.speed_mps;
     }
-    rows.push_back({run.name, fmt::format("speed at {} /m² [m/s]", F(set, 1)),
-                    fmt::format("{} (ρV {})", F(a->voronoi.speed_mps), F(a->voronoi.density_per_m2)),
-                    fmt::format("Zhang 2012 {}", F(zhang)), "-"});
-    rows.push_back({run.name, fmt::format("specific flow at {} /m² [1/(m·s)]", F(set, 1)), F(js),
-                    fmt::format("{}-{}", F(ref::kTwoWaySpecificFlowLo, 1),
-                                F(ref::kTwoWaySpecificFlowHi, 1)),
-                    Verdict(js >= ref::kTwoWaySpecificFlowLo && js <= ref::kTwoWaySpecificFlowHi)});
+    rows.push_back(
+        {run.name, fmt::format("speed at {} /m² [m/s]", F(set, 1)),
+         fmt::format("{} (ρV {})", F(a->voronoi.speed_mps), F(a->voronoi.density_per_m2)),
+         fmt::format("Zhang 2012 {}", F(zhang)), "-"});
+    rows.push_back(
+        {run.name, fmt::format("specific flow at {} /m² [1/(m·s)]", F(set, 1)), F(js),
+         fmt::format("{}-{}", F(ref::kTwoWaySpecificFlowLo, 1), F(ref::kTwoWaySpecificFlowHi, 1)),
+         Verdict(js >= ref::kTwoWaySpecificFlowLo && js <= ref::kTwoWaySpecificFlowHi)});
+    // Lanes form when the order is at least halfway from people mixed at random to clean lanes.
+    const double lanes_at = 0.5 * (a->lane_order_mixed + 1.0);
+    rows.push_back(
+        {run.name, "lane order Φ in the middle (Rex & Löwen)",
+         fmt::format("{} (mixed at random {})", F(a->lane_order), F(a->lane_order_mixed)),
+         fmt::format(">= {} (halfway to 1)", F(lanes_at)),
+         Verdict(std::isfinite(a->lane_order) && a->lane_order >= lanes_at)});
     rows.push_back({run.name, "nobody stuck (everyone arrives)",
                     fmt::format("{}/{}", run.arrived, run.actors), "all",
                     Verdict(run.arrived == run.actors)});
@@ -231,9 +242,23 @@ std::vector<Row> JudgeRimea1(const Experiment& e) {
 
 std::vector<Row> JudgeRimea6(const Experiment& e) {
   const SceneRun& run = e.runs.front();
-  return {{"rimea-6", "round the corner", Out(run), "all", Verdict(AllOut(run))},
-          {"rimea-6", "samples with a pelvis inside a wall", std::to_string(run.samples_in_walls),
-           "0", Verdict(run.samples_in_walls == 0)}};
+  return {{"rimea-6", "round the corner", Out(run), "all", Verdict(AllOut(run))}};
+}
+
+// Nobody walks through a wall, in any experiment: the trajectory samples (10 a second) with a
+// pelvis inside an obstacle, over all of the experiment's scenes, and who.
+Row InWallsRow(const Experiment& e) {
+  int samples = 0;
+  std::string where;
+  for (const SceneRun& run : e.runs) {
+    samples += run.samples_in_walls;
+    if (run.samples_in_walls > 0) {
+      where += fmt::format("{}{}: {}", where.empty() ? " (" : ", ", run.name, run.walkers_in_walls);
+    }
+  }
+  if (!where.empty()) where += " walkers)";
+  return {e.name, "samples with a pelvis inside a wall", std::to_string(samples) + where, "0",
+          Verdict(samples == 0)};
 }
 
 // Per scene, when its last person was out, and whether everyone was.
@@ -310,12 +335,11 @@ std::vector<Experiment> MakeExperiments(bool quick) {
   }
   all.push_back(std::move(bottleneck));
   for (const bool two_way : {false, true}) {
-    Experiment corridor{two_way ? "corridor-2way" : "corridor-1way", {},
-                        two_way ? JudgeTwoWay : JudgeOneWay};
-    for (const double rho : two_way ? std::vector<double>(std::begin(kTwoWayDensities),
-                                                          std::end(kTwoWayDensities))
-                                    : std::vector<double>(std::begin(kOneWayDensities),
-                                                          std::end(kOneWayDensities))) {
+    Experiment corridor{
+        two_way ? "corridor-2way" : "corridor-1way", {}, two_way ? JudgeTwoWay : JudgeOneWay};
+    for (const double rho :
+         two_way ? std::vector<double>(std::begin(kTwoWayDensities), std::end(kTwoWayDensities))
+                 : std::vector<double>(std::begin(kOneWayDensities), std::end(kOneWayDensities))) {
       scene::CorridorSpec spec;
       spec.density = rho;
       spec.two_way = two_way;
@@ -367,10 +391,11 @@ bool Select(const std::vector<std::string>& only, std::vector<Experiment>* all) 
       }
     }
     if (!found) {
-      PrintError(fmt::format("--only {}: no such experiment (try: bottleneck, corridor-1way, "
-                             "corridor-2way, rimea-1, rimea-6, rimea-9, rimea-12, rimea-15, or "
-                             "one scene of them: {})",
-                             name, scene::kExperimentGrammar));
+      PrintError(
+          fmt::format("--only {}: no such experiment (try: bottleneck, corridor-1way, "
+                      "corridor-2way, rimea-1, rimea-6, rimea-9, rimea-12, rimea-15, or "
+                      "one scene of them: {})",
+                      name, scene::kExperimentGrammar));
       return false;
     }
   }
@@ -378,17 +403,21 @@ bool Select(const std::vector<std::string>& only, std::vector<Experiment>* all) 
   return true;
 }
 
-int SamplesInWalls(const world::World& world, const record::RunRecord& record) {
-  int inside = 0;
-  eval::ForEachTrajectorySample(record, eval::kTrajectoryRateHz, [&](const eval::TrajectorySample& s) {
-    for (const world::Obstacle& o : world.obstacles()) {
-      if (world::Contains(o, s.position)) {
-        ++inside;
-        break;
-      }
-    }
-  });
-  return inside;
+// The trajectory samples with the pelvis inside an obstacle, and the actors they come from.
+void CountInWalls(const world::World& world, const record::RunRecord& record, SceneRun& run) {
+  std::vector<char> inside(record.actors.size(), 0);
+  run.samples_in_walls = 0;
+  eval::ForEachTrajectorySample(record, eval::kTrajectoryRateHz,
+                                [&](const eval::TrajectorySample& s) {
+                                  for (const world::Obstacle& o : world.obstacles()) {
+                                    if (world::Contains(o, s.position)) {
+                                      ++run.samples_in_walls;
+                                      inside[s.actor] = 1;
+                                      break;
+                                    }
+                                  }
+                                });
+  run.walkers_in_walls = static_cast<int>(std::count(inside.begin(), inside.end(), 1));
 }
 
 // Runs one scene: with an output folder, `tauwalk run`'s whole pipeline (no animation); else the
@@ -420,7 +449,7 @@ Status RunScene(const ExperimentsOptions& options, SceneRun& run) {
     run.arrived += a.reached_goal ? 1 : 0;
     run.end_s = std::max(run.end_s, a.time_s);
   }
-  run.samples_in_walls = SamplesInWalls(world, record);
+  CountInWalls(world, record, run);
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return {};
 }
@@ -428,7 +457,8 @@ Status RunScene(const ExperimentsOptions& options, SceneRun& run) {
 void PrintTable(const std::vector<Row>& rows, bool markdown) {
   const std::vector<std::string> header = {"experiment", "figure", "tauwalk", "people", "verdict"};
   std::vector<std::vector<std::string>> cells = {header};
-  for (const Row& r : rows) cells.push_back({r.experiment, r.figure, r.measured, r.reference, r.verdict});
+  for (const Row& r : rows)
+    cells.push_back({r.experiment, r.figure, r.measured, r.reference, r.verdict});
   if (markdown) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       std::string line = "|";
@@ -440,8 +470,8 @@ void PrintTable(const std::vector<Row>& rows, bool markdown) {
   }
   // Widths in code points (², ρ and · are one column each).
   const auto width = [](const std::string& s) {
-    return static_cast<std::size_t>(
-        std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+    return static_cast<std::size_t>(std::count_if(
+        s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
   };
   std::vector<std::size_t> widths(header.size(), 0);
   for (const auto& line : cells) {
@@ -465,8 +495,9 @@ std::vector<std::pair<std::string, std::string>> Plots(const std::vector<Experim
   PlotSeries lab{"laboratory data (pedestrian-flow-data.md §1)", 1, false, true, true, {}};
   for (const ref::BottleneckFlow& r : ref::kBottleneckFlows) {
     if (r.width_m > 2.8) continue;
-    lab.data.push_back({r.width_m, 0.5 * (r.flow_lo + r.flow_hi),
-                        fmt::format("{}, {} m: {}", r.source, r.width_m, F(0.5 * (r.flow_lo + r.flow_hi)))});
+    lab.data.push_back(
+        {r.width_m, 0.5 * (r.flow_lo + r.flow_hi),
+         fmt::format("{}, {} m: {}", r.source, r.width_m, F(0.5 * (r.flow_lo + r.flow_hi)))});
   }
   PlotSeries ours{"tauwalk", 0, true, true, false, {}};
   PlotSeries v_ours{"tauwalk, one-way", 0, true, true, false, {}};
@@ -480,18 +511,22 @@ std::vector<std::pair<std::string, std::string>> Plots(const std::vector<Experim
       const eval::AreaMeasure* a = FindArea(run, "middle");
       if (a == nullptr || (e.name != "corridor-1way" && e.name != "corridor-2way")) continue;
       const bool two = e.name == "corridor-2way";
-      (two ? v_two : v_ours).data.push_back({a->voronoi.density_per_m2, a->voronoi.speed_mps, run.name});
-      (two ? js_two : js_ours).data.push_back({a->voronoi.density_per_m2, a->voronoi.specific_flow, run.name});
+      (two ? v_two : v_ours)
+          .data.push_back({a->voronoi.density_per_m2, a->voronoi.speed_mps, run.name});
+      (two ? js_two : js_ours)
+          .data.push_back({a->voronoi.density_per_m2, a->voronoi.specific_flow, run.name});
     }
   }
   if (!ours.data.empty()) {
-    plots.emplace_back("bottleneck-flow.svg",
-                       ExperimentPlotSvg("tauwalk experiments: flow through a bottleneck",
-                                         {"Steady flow J through a door of width b: 180 people or "
-                                          "115 per metre, room 8 m wide (" + conditions + ").",
-                                          "Open dots: the laboratory experiments (Seyfried 2009, "
-                                          "Liddle 2011, Kretz 2006, Nagai 2006, Müller 1981, Daamen 2010)."},
-                                         {{"J(b)", "door width b [m]", "J [1/s]", {lab, ours}}}));
+    plots.emplace_back(
+        "bottleneck-flow.svg",
+        ExperimentPlotSvg("tauwalk experiments: flow through a bottleneck",
+                          {"Steady flow J through a door of width b: 180 people or "
+                           "115 per metre, room 8 m wide (" +
+                               conditions + ").",
+                           "Open dots: the laboratory experiments (Seyfried 2009, "
+                           "Liddle 2011, Kretz 2006, Nagai 2006, Müller 1981, Daamen 2010)."},
+                          {{"J(b)", "door width b [m]", "J [1/s]", {lab, ours}}}));
   }
   if (!v_ours.data.empty() || !v_two.data.empty()) {
     PlotSeries weidmann{"Weidmann 1993", 3, true, false, false, {}};
@@ -505,21 +540,27 @@ std::vector<std::pair<std::string, std::string>> Plots(const std::vector<Experim
     PlotSeries zhang2{"Zhang 2012, two-way", 4, false, true, true, {}};
     PlotSeries zhang_js = zhang, zhang2_js = zhang2;
     for (const ref::SpeedAtDensity& p : ref::kZhang2011OneWay) {
-      zhang.data.push_back({p.density_per_m2, p.speed_mps, fmt::format("{} /m²", p.density_per_m2)});
+      zhang.data.push_back(
+          {p.density_per_m2, p.speed_mps, fmt::format("{} /m²", p.density_per_m2)});
       zhang_js.data.push_back({p.density_per_m2, p.density_per_m2 * p.speed_mps, ""});
     }
     for (const ref::SpeedAtDensity& p : ref::kZhang2012TwoWay) {
-      zhang2.data.push_back({p.density_per_m2, p.speed_mps, fmt::format("{} /m²", p.density_per_m2)});
+      zhang2.data.push_back(
+          {p.density_per_m2, p.speed_mps, fmt::format("{} /m²", p.density_per_m2)});
       zhang2_js.data.push_back({p.density_per_m2, p.density_per_m2 * p.speed_mps, ""});
     }
     plots.emplace_back(
         "fundamental-diagram.svg",
-        ExperimentPlotSvg("tauwalk experiments: the fundamental diagram",
-                          {"Voronoi density and speed in a 2 m x 2 m area of a 4 m corridor, steady "
-                           "frames (" + conditions + ")."},
-                          {{"Speed", "density [1/m²]", "speed [m/s]", {weidmann, zhang, zhang2, v_ours, v_two}},
-                           {"Specific flow", "density [1/m²]", "specific flow [1/(m·s)]",
-                            {weidmann_js, zhang_js, zhang2_js, js_ours, js_two}}}));
+        ExperimentPlotSvg(
+            "tauwalk experiments: the fundamental diagram",
+            {"Voronoi density and speed in a 2 m x 2 m area of a 4 m corridor, steady "
+             "frames (" +
+             conditions + ")."},
+            {{"Speed", "density [1/m²]", "speed [m/s]", {weidmann, zhang, zhang2, v_ours, v_two}},
+             {"Specific flow",
+              "density [1/m²]",
+              "specific flow [1/(m·s)]",
+              {weidmann_js, zhang_js, zhang2_js, js_ours, js_two}}}));
   }
   return plots;
 }
@@ -544,13 +585,14 @@ int ExperimentsCommand(const ExperimentsOptions& options) {
       }
     }
     for (Row& r : e.judge(e)) rows.push_back(std::move(r));
+    rows.push_back(InWallsRow(e));
   }
   fmt::print("\n");
   PrintTable(rows, options.markdown);
-  const int failed = static_cast<int>(std::count_if(rows.begin(), rows.end(),
-                                                    [](const Row& r) { return r.verdict == "FAIL"; }));
-  const int passed = static_cast<int>(std::count_if(rows.begin(), rows.end(),
-                                                    [](const Row& r) { return r.verdict == "pass"; }));
+  const int failed = static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.verdict == "FAIL"; }));
+  const int passed = static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.verdict == "pass"; }));
   fmt::print("\n{} passed, {} failed\n", passed, failed);
   for (const Experiment& e : experiments) {
     for (const SceneRun& run : e.runs) {

@@ -121,6 +121,7 @@ struct AreaFrame {
   double t_s;
   int inside;
   AreaFigures classic, voronoi;
+  LaneOrderFigures lanes;
 };
 
 // Means over the frames within [from, to]; speeds over the frames where they are known.
@@ -162,12 +163,24 @@ AreaMeasure FinishArea(const scene::MeasurementArea& area, const std::vector<Are
   }
   m.steady_from_s = m.steady_to_s = kNaN;
   m.classic.speed_mps = m.voronoi.speed_mps = kNaN;
+  m.lane_order = m.lane_order_mixed = kNaN;
   if (!std::isfinite(first)) return m;
   const double cut = 0.5 * (1.0 - share) * (last - first);
   m.steady_from_s = first + cut;
   m.steady_to_s = last - cut;
   m.classic = MeanOver(frames, m.steady_from_s, m.steady_to_s, &AreaFrame::classic, &m.frames);
   m.voronoi = MeanOver(frames, m.steady_from_s, m.steady_to_s, &AreaFrame::voronoi, &m.frames);
+  double order = 0.0, mixed = 0.0;
+  int ordered = 0;
+  for (const AreaFrame& f : frames) {
+    if (f.t_s < m.steady_from_s - 1e-9 || f.t_s > m.steady_to_s + 1e-9) continue;
+    if (!std::isfinite(f.lanes.order)) continue;
+    order += f.lanes.order;
+    mixed += f.lanes.mixed;
+    ++ordered;
+  }
+  m.lane_order = ordered > 0 ? order / ordered : kNaN;
+  m.lane_order_mixed = ordered > 0 ? mixed / ordered : kNaN;
   return m;
 }
 
@@ -181,8 +194,8 @@ double FlowBetween(std::span<const double> times, std::size_t first, std::size_t
 
 double FlowInWindow(std::span<const double> times, double from_s, double to_s) {
   if (!(to_s > from_s)) return kNaN;
-  const auto n = std::count_if(times.begin(), times.end(),
-                               [&](double t) { return t >= from_s && t < to_s; });
+  const auto n =
+      std::count_if(times.begin(), times.end(), [&](double t) { return t >= from_s && t < to_s; });
   return static_cast<double>(n) / (to_s - from_s);
 }
 
@@ -254,6 +267,34 @@ AreaFigures VoronoiFigures(const scene::MeasurementArea& area, std::span<const V
   return f;
 }
 
+LaneOrderFigures LaneOrder(const scene::MeasurementArea& area, std::span<const Vec2> positions,
+                           std::span<const char> heads_plus_x, double band_m) {
+  const Vec2 low = area.center - 0.5 * area.size;
+  const int bands = std::max(1, static_cast<int>(std::ceil(area.size.y() / band_m - 1e-9)));
+  std::vector<int> plus(static_cast<std::size_t>(bands), 0), minus(plus.size(), 0);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec2 p = positions[i] - low;
+    if (p.x() < 0.0 || p.x() > area.size.x() || p.y() < 0.0 || p.y() > area.size.y()) continue;
+    const auto band =
+        static_cast<std::size_t>(std::min(bands - 1, static_cast<int>(p.y() / band_m)));
+    ++(heads_plus_x[i] ? plus : minus)[band];
+  }
+  LaneOrderFigures f;
+  int occupied = 0;
+  for (std::size_t b = 0; b < plus.size(); ++b) {
+    const int n = plus[b] + minus[b];
+    if (n == 0) continue;
+    const double order = static_cast<double>(plus[b] - minus[b]) / n;
+    f.order += order * order;
+    f.mixed += 1.0 / n;  // The expected square for ways drawn at random, half each.
+    ++occupied;
+  }
+  if (occupied == 0) return {kNaN, kNaN};
+  f.order /= occupied;
+  f.mixed /= occupied;
+  return f;
+}
+
 CrowdMeasures MeasureCrowd(const record::RunRecord& run, const scene::Measurements& measurements,
                            const CrowdMeasureConfig& config) {
   CrowdMeasures result;
@@ -268,19 +309,29 @@ CrowdMeasures MeasureCrowd(const record::RunRecord& run, const scene::Measuremen
   std::vector<std::vector<AreaFrame>> area_frames(measurements.areas.size());
   std::vector<std::optional<TrajectorySample>> previous(actors);
   std::vector<Vec2> positions, velocities;
+  std::vector<char> heads_plus_x;  // Of those at `positions`.
+  // Where each is going, along x: from where it stood at the start to its goal.
+  std::vector<char> goes_plus_x(actors, 0);
+  for (std::size_t i = 0; i < actors; ++i) {
+    const record::ActorRecord& a = run.actors[i];
+    goes_plus_x[i] = a.goal.x() > 0.5 * (a.stance_left.x() + a.stance_right.x()) ? 1 : 0;
+  }
+  const double band_m = config.lane_band_m > 0.0 ? config.lane_band_m : 0.5;
   double frame_t = kNaN;
   const auto finish_frame = [&] {
     if (!std::isfinite(frame_t)) return;
     for (std::size_t k = 0; k < measurements.areas.size(); ++k) {
       const scene::MeasurementArea& area = measurements.areas[k];
       const AreaFigures classic = ClassicFigures(area, positions, velocities);
-      const int inside = static_cast<int>(std::lround(classic.density_per_m2 * area.size.x() *
-                                                      area.size.y()));
-      area_frames[k].push_back(
-          {frame_t, inside, classic, VoronoiFigures(area, positions, velocities, config)});
+      const int inside =
+          static_cast<int>(std::lround(classic.density_per_m2 * area.size.x() * area.size.y()));
+      area_frames[k].push_back({frame_t, inside, classic,
+                                VoronoiFigures(area, positions, velocities, config),
+                                LaneOrder(area, positions, heads_plus_x, band_m)});
     }
     positions.clear();
     velocities.clear();
+    heads_plus_x.clear();
   };
   ForEachTrajectorySample(run, result.rate_hz, [&](const TrajectorySample& s) {
     if (s.t_s != frame_t) {
@@ -290,6 +341,7 @@ CrowdMeasures MeasureCrowd(const record::RunRecord& run, const scene::Measuremen
     if (!measurements.areas.empty()) {
       positions.push_back(s.position);
       velocities.push_back(s.velocity);
+      heads_plus_x.push_back(goes_plus_x[s.actor]);
     }
     if (previous[s.actor].has_value()) {
       for (LineState& line : lines) CrossLine(line, s.actor, *previous[s.actor], s);

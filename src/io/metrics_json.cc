@@ -247,6 +247,8 @@ Json CrowdJson(const eval::CrowdMeasures& crowd) {
     json["frames"] = a.frames;
     json["classic"] = AreaFiguresJson(a.classic);
     json["voronoi"] = AreaFiguresJson(a.voronoi);
+    json["lane_order"] = Number(a.lane_order);
+    json["lane_order_mixed"] = Number(a.lane_order_mixed);
     areas.push_back(std::move(json));
   }
   Json json = Json::object();

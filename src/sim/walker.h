@@ -165,6 +165,10 @@ class Walker {
   Vec2 RouteTarget(const Vec2& position, double crowding);
   // Whether the walker can walk straight from `from` to `to`, keeping the route's clearance (as a
   // crowd at `crowding` has it) from what the route was planned around.
+  // Whether a walker standing at `from`, facing `facing`, can set off along `heading` with its
+  // body no more than brushing the planned obstacles, over its first step and the closing step
+  // after it.
+  bool FirstStepIsClear(const Vec2& from, const Vec2& facing, const Vec2& heading);
   bool StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding);
   // The step among the others; false when the walker stands waiting instead.
   bool StepAmongOthers(double t, const record::RootKey& root, Heading& h);
@@ -175,10 +179,10 @@ class Walker {
   // How the coming step goes: its duration and the pelvis' speed, and where its foot lands when
   // that is not a step ahead of the pelvis (the last step, the closing one). Sets the phase.
   struct Stride {
-    double duration = 0.0;           // [s]
-    double speed = 0.0;              // Of the pelvis. [m/s]
-    bool explicit_landing = false;   // The foot lands `land_along` ahead of the pelvis now.
-    double land_along = 0.0;         // [m]
+    double duration = 0.0;          // [s]
+    double speed = 0.0;             // Of the pelvis. [m/s]
+    bool explicit_landing = false;  // The foot lands `land_along` ahead of the pelvis now.
+    double land_along = 0.0;        // [m]
     // Otherwise it lands this far ahead of where the pelvis ends the step. [m]
     double reach = 0.0;
   };

@@ -24,17 +24,24 @@ constexpr double kNormalHoldEnd = 0.7;
 // A step that turns by the most a step may turn is this much slower (and so shorter); less of a
 // turn slows it with the square of the turn.
 constexpr double kTurnSlowing = 0.2;
+// Standing with no first step clear toward its target, a walker looks for one this much further
+// round each way, this many times (to a half turn).
+constexpr double kFirstStepTurnDeg = 15.0;
+constexpr int kFirstStepTurns = 12;
+// How far into a wall, as a fraction of its half width, a walker pressed against it by others may
+// have its body. [fraction]
+constexpr double kBrushingDepth = 0.5;
 
 }  // namespace
 
 // The heading of the coming step, as the stages shape it.
 struct Walker::Heading {
-  Vec2 current{1.0, 0.0};          // Faced now.
-  Vec2 heading{1.0, 0.0};          // Of the coming step.
-  Vec2 to_target = Vec2::Zero();   // To the route's target.
-  double ahead = 0.0;              // How far ahead the way is judged. [m]
-  double max_turn_deg = 0.0;       // The most this step may turn. [deg]
-  bool turn_on_the_spot = false;   // The target lies inside the walk's turning circle.
+  Vec2 current{1.0, 0.0};         // Faced now.
+  Vec2 heading{1.0, 0.0};         // Of the coming step.
+  Vec2 to_target = Vec2::Zero();  // To the route's target.
+  double ahead = 0.0;             // How far ahead the way is judged. [m]
+  double max_turn_deg = 0.0;      // The most this step may turn. [deg]
+  bool turn_on_the_spot = false;  // The target lies inside the walk's turning circle.
   // No clear way on: the feet close together (a stop, or a turn on the spot).
   bool blocked = false;
   double speed_fraction = 1.0;  // Of the walker's speed, for the others around.
@@ -79,8 +86,8 @@ void Walker::PlanNextStep(double t) {
     // Sharp turns are taken with shorter steps.
     const double turn = std::acos(std::clamp(h.heading.dot(h.current), -1.0, 1.0));
     const double full = DegToRad(config_.steering.max_turn_per_step_deg);
-    h.speed_fraction = std::min(h.speed_fraction,
-                                1.0 - kTurnSlowing * std::pow(std::min(turn / full, 1.0), 2.0));
+    h.speed_fraction =
+        std::min(h.speed_fraction, 1.0 - kTurnSlowing * std::pow(std::min(turn / full, 1.0), 2.0));
     if (h.turn_on_the_spot) {
       h.speed_fraction = std::min(h.speed_fraction, config_.social.min_speed_fraction);
     }
@@ -122,10 +129,9 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
   steer.max_turn_per_step_deg = h.max_turn_deg;
   if (m_.phase == Phase::kWalking && !h.blocked && h.to_target.norm() > 1e-6) {
     bool clear = true;
-    h.heading = steering::ChooseHeading(world_, verdicts_.to_walk_around(), root.position,
-                                        h.current, h.to_target,
-                                        std::min(h.ahead, kSteeringLookAheadM), body_, steer,
-                                        &clear, &steering_.detour_side);
+    h.heading = steering::ChooseHeading(
+        world_, verdicts_.to_walk_around(), root.position, h.current, h.to_target,
+        std::min(h.ahead, kSteeringLookAheadM), body_, steer, &clear, &steering_.detour_side);
     if (!clear && (m_.footfalls > 0 || m_.restarts > 0)) {
       h.blocked = true;
       h.heading = h.current;
@@ -145,8 +151,8 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
         body_, route, work_->planned_ids);
     // The way on lies behind, and the only heading that keeps clear walks away from it (along a
     // wall it was turned toward): better to stand and turn on the spot.
-    const bool walks_away = kept && h.turn_on_the_spot && h.to_target.norm() > 1e-6 &&
-                            kept->dot(h.to_target) < 0.0;
+    const bool walks_away =
+        kept && h.turn_on_the_spot && h.to_target.norm() > 1e-6 && kept->dot(h.to_target) < 0.0;
     if (kept && !walks_away) {
       h.heading = *kept;
     } else if (m_.footfalls > 0) {
@@ -155,6 +161,37 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
       h.blocked = true;
       m_.wait_after_closing = true;
       h.heading = h.current;
+    } else if (!FirstStepIsClear(root.position, h.current, h.heading)) {
+      // Standing, the walker sets off all the same when its first step, and the closing step that
+      // may follow it, keep its body off the walls (pressed close to one by others, say): going
+      // on, it steers clear as it walks. When they do not, it turns on the spot toward a first
+      // step that does, the nearest to where it is going (not toward a way out from the others:
+      // it led here).
+      steering_.way_out.reset();
+      if (!StraightWayIsClear(root.position, route_.next_corner(), h.crowding)) {
+        // Pushed off its route by others, it has the corner it heads for behind a wall: the
+        // route is planned afresh from where it stands.
+        route_.ReplanFrom(root.position);
+        h.to_target = RouteTarget(root.position, h.crowding) - root.position;
+      }
+      const Vec2 wanted = h.to_target.norm() > 1e-6 ? Vec2(h.to_target.normalized()) : h.current;
+      Vec2 turned = wanted;
+      for (int i = 1; i <= kFirstStepTurns && !FirstStepIsClear(root.position, turned, turned);
+           ++i) {
+        // Right before left, a turn of kFirstStepTurnDeg more each time round.
+        const double yaw = DirectionToYaw(wanted);
+        const Vec2 right = YawToDirection(yaw - DegToRad(i * kFirstStepTurnDeg));
+        const Vec2 left = YawToDirection(yaw + DegToRad(i * kFirstStepTurnDeg));
+        turned = FirstStepIsClear(root.position, right, right) ? right : left;
+      }
+      const double off = WrapAngle(DirectionToYaw(turned) - root.yaw);
+      if (FirstStepIsClear(root.position, h.current, turned)) {
+        h.heading = turned;  // Clear from where it faces: it sets off that way.
+      } else {
+        h.blocked = true;
+        m_.wait_after_closing = true;
+        h.heading = YawToDirection(root.yaw + std::clamp(off, -most, most));
+      }
     }
   }
   return h;
@@ -167,6 +204,23 @@ Vec2 Walker::RouteTarget(const Vec2& position, double crowding) {
     return StraightWayIsClear(position, corner, crowding);
   };
   return route_.FurthestVisible(position, kFurthestVisibleM, visible);
+}
+
+bool Walker::FirstStepIsClear(const Vec2& from, const Vec2& facing, const Vec2& heading) {
+  // Pressed close to a wall by others, a walker may brush it with a shoulder, but its body goes no
+  // further in than half its width: the pelvis keeps that (and the planning slack) from it over
+  // the most the pelvis covers, a step with the closing step after it (ChooseStride), along the
+  // chord between the way it faces and the heading (as the pelvis turns through a step).
+  const Vec2 bisector = facing + heading;
+  const Vec2 chord = bisector.squaredNorm() > 1e-12 ? Vec2(bisector.normalized()) : heading;
+  steering::SteeringConfig brushing = setup_.along_route;
+  brushing.side_clearance_m = -kBrushingDepth * body_.half_width();
+  const double reach = body_.step_length;
+  std::vector<ObstacleId>& planned = work_->planned_ids;
+  world_.QueryDisc(from, reach + body_.half_width() + 1.0, planned);
+  std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
+  return steering::PathIsClear(world_, planned, from, chord, reach, body_, brushing) &&
+         steering::PathIsClear(world_, planned, from, heading, reach, body_, brushing);
 }
 
 bool Walker::StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding) {
@@ -223,8 +277,8 @@ bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) 
   // quicker to speed).
   const double speed_up =
       h.stream >= config_.social.dense_crowding ? kSpeedUpPerStepInStream : kSpeedUpPerStep;
-  in.self.fastest_fraction = std::clamp(root.speed / body_.speed + speed_up,
-                                        config_.social.min_speed_fraction, 1.0);
+  in.self.fastest_fraction =
+      std::clamp(root.speed / body_.speed + speed_up, config_.social.min_speed_fraction, 1.0);
   in.self.stop_distance_m = kLandingReachSteps * body_.step_length;
   if (route_.on_last_leg()) {
     in.self.stands_after_m = std::max((route_.destination() - root.position).norm(), 1e-3);
@@ -266,8 +320,8 @@ bool Walker::StepAmongOthers(double t, const record::RootKey& root, Heading& h) 
            steering::PathIsClear(world_, planned, root.position, direction, look_ahead, body_,
                                  along_route);
   };
-  const steering::OthersStep step = steering::StepAmongOthers(steering_, in, work_->neighbours,
-                                                              config_.social, path_clear);
+  const steering::OthersStep step =
+      steering::StepAmongOthers(steering_, in, work_->neighbours, config_.social, path_clear);
   if (step.took_way_out) m_.off_route = true;
   if (step.action == steering::OthersAction::kWait) {
     Wait(t, root);
@@ -315,7 +369,7 @@ void Walker::GatherNeighbours(const record::RootKey& root) {
 }
 
 Walker::Stride Walker::ChooseStride(double t, const record::RootKey& root, const Heading& h,
-                                   double foot_along) {
+                                    double foot_along) {
   const Vec2& heading = h.heading;
   // How far ahead of the pelvis the foot lands: half a step, so that the pelvis is midway between
   // the feet at each heel strike.

@@ -12,7 +12,8 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   // The cheapest step toward `preferred` among the others. With `any_way`, every heading is a
   // candidate, not only those the step can turn to: a walker that has stood too long looks for a
   // way out, turning on the spot to take it.
-  const auto choose = [&](const Vec2& preferred, bool any_way, double press) {
+  const auto choose = [&](const Vec2& preferred, bool any_way, double press,
+                          bool packed_step = false) {
     SocialChoice none;
     none.heading = preferred;
     if (neighbours.empty()) return none;
@@ -23,15 +24,24 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
     SocialWalker self = walker.self;
     self.preferred = preferred;
     self.press = press;
+    if (packed_step) self.stream = std::max(self.stream, config.dense_crowding);
     return ChooseSocialStep(self, neighbours, max_turn, config, is_clear);
   };
 
   OthersStep step;
+  // A way out found earlier is taken only while it stays clear of the obstacles around.
+  if (state.way_out && !path_clear(*state.way_out)) state.way_out.reset();
   SocialChoice social = choose(state.way_out.value_or(walker.heading), false, 1.0);
+  const double waited_s = state.waiting_since_s >= 0.0 ? walker.t_s - state.waiting_since_s : 0.0;
   // Packed in and kept waiting, the walker presses in a little.
-  if (social.stop && walker.self.crowding >= config.dense_crowding &&
-      state.waiting_since_s >= 0.0 && walker.t_s - state.waiting_since_s >= kPressAfterS) {
-    const SocialChoice pressed = choose(walker.heading, false, kPressedReach);
+  const bool presses = walker.self.crowding >= config.dense_crowding && waited_s >= kPressAfterS;
+  // Kept waiting longer, among others crossing or coming the other way too, or two standing face to
+  // face each waiting for the other: it steps as one packed in does, with no more room than the
+  // step takes.
+  const bool steps_packed = waited_s >= kStepPackedAfterS;
+  if (social.stop && (presses || steps_packed)) {
+    const SocialChoice pressed =
+        choose(walker.heading, false, presses ? kPressedReach : 1.0, steps_packed);
     if (!pressed.stop) social = pressed;
   }
   Vec2 wanted = walker.to_target.norm() > 1e-6 ? Vec2(walker.to_target.normalized()) : current;
@@ -40,7 +50,16 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   // where each waits for the next): any safe way will do, turning on the spot to take it; the
   // route is planned again from where it leads.
   // Packed in a crowd, people wait for the one ahead to move on: there is no other way out.
-  const bool packed = walker.self.crowding >= config.dense_crowding;
+  // Face to face with one coming the other way, though, waiting helps neither: one of them must
+  // step aside.
+  bool face_to_face = false;
+  for (const Neighbour& n : neighbours) {
+    const Vec2 p = n.position - walker.self.position;
+    const double reach = walker.self.radius + n.radius;
+    face_to_face = face_to_face || (n.present && n.facing.dot(current) < -kSameWayCosine &&
+                                    p.dot(current) > 0.0 && p.squaredNorm() <= reach * reach);
+  }
+  const bool packed = walker.self.stream >= config.dense_crowding && !face_to_face;
   if (packed) state.way_out.reset();
   if (!packed && social.stop && walker.standing && state.waiting_since_s >= 0.0 &&
       walker.t_s - state.waiting_since_s >= kWayOutAfterS) {
@@ -69,9 +88,10 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   // together, turning toward the target on the spot as it does, so that the way on is one step
   // when it opens.
   step.action = OthersAction::kStop;
-  step.heading = walker.standing
-                     ? YawToDirection(walker.yaw + std::clamp(off, -walker.turn_rad, walker.turn_rad))
-                     : current;
+  step.heading =
+      walker.standing
+          ? YawToDirection(walker.yaw + std::clamp(off, -walker.turn_rad, walker.turn_rad))
+          : current;
   return step;
 }
 

@@ -221,11 +221,15 @@ Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, doubl
         continue;
       }
     }
-    const double reach = press * (radius + n.radius);
+    // Packed in, two passing the other way turn their shoulders to slide past each other: their
+    // bodies come as close as their depths, whichever side.
+    const bool oncoming = n.facing.dot(direction) < -kSameWayCosine;
+    const double reach = press * (radius + n.radius) * (oncoming ? depth_ratio : 1.0);
+    const double along_ratio = oncoming ? 1.0 : depth_ratio;
     room.now =
-        std::min(room.now, RoomTo(position, direction, reach, depth_ratio, n.position, n.facing));
+        std::min(room.now, RoomTo(position, direction, reach, along_ratio, n.position, n.facing));
     room.stopped = std::min(
-        room.stopped, RoomTo(position, direction, reach, depth_ratio, StopPoint(n), n.facing));
+        room.stopped, RoomTo(position, direction, reach, along_ratio, StopPoint(n), n.facing));
   }
   return room;
 }
@@ -251,6 +255,25 @@ bool CrossesSomeone(const SocialWalker& self, const Vec2& chord, double speed, d
     }
   }
   return false;
+}
+
+// How much a walker heading along `direction` at `speed` would meet those coming the other way,
+// should they walk on as they go: the interaction energy of the time until the bodies touch,
+// summed. Packed in, people pick the way behind one going their way rather than into one coming at
+// them (the way lanes form in counterflow: Moussaid, Helbing & Theraulaz 2011).
+double OncomingEnergy(const SocialWalker& self, const Vec2& direction, double speed,
+                      std::span<const Neighbour> neighbours, const SocialConfig& config) {
+  const Vec2 velocity = speed * direction;
+  double energy = 0.0;
+  for (const Neighbour& n : neighbours) {
+    if (!n.present || n.facing.dot(self.facing) > -kSameWayCosine) continue;
+    const Vec2 p = n.position - self.position;
+    const double reach = self.radius + n.radius;
+    if (p.squaredNorm() <= reach * reach) continue;  // Touching already: the room decides.
+    const double tau = TimeToCollision(p, velocity - n.velocity, reach);
+    if (tau < config.max_tau_s) energy += InteractionEnergy(tau, config);
+  }
+  return energy;
 }
 
 }  // namespace
@@ -300,7 +323,10 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
         continue;
       }
       if (CrossesSomeone(self, chord, fraction * self.speed, step_s, neighbours)) continue;
-      best_cost = cost;
+      const double total =
+          cost + OncomingEnergy(self, direction, fraction * self.speed, neighbours, config);
+      if (total >= best_cost) break;
+      best_cost = total;
       best.heading = direction;
       best.speed_fraction = fraction;
       best.stop = false;
@@ -419,12 +445,18 @@ SocialChoice ChooseSocialStep(const SocialWalker& self, std::span<const Neighbou
       };
       // Nor may it run into the other should that one stop as soon as it can; and setting off,
       // it waits for any that may turn its way.
+      // Two standing, each waiting for the other to go first, would wait for ever: of those
+      // standing, it waits only for the one with less of its way to go (an order both agree on).
+      const bool goes_first =
+          walking || n.to_go_m < self.to_go_m ||
+          (n.to_go_m == self.to_go_m && (p.x() < 0.0 || (p.x() == 0.0 && p.y() < 0.0)));
       const bool unsafe =
           distance2 <= contact * contact
               ? p.dot(closing) > 0.0
               : meets_walking_on(n.velocity) || meets(n.stopping) ||
-                    (waits_to_set_off && meets(n.heading_on)) ||
-                    (waits_to_set_off && !walking && on_right && meets_setting_off()) ||
+                    (waits_to_set_off && goes_first && meets(n.heading_on)) ||
+                    (waits_to_set_off && !walking && on_right && goes_first &&
+                     meets_setting_off()) ||
                     (gives_way && fraction < 1.0 && meets_walking_on(fraction * n.velocity));
       *safe = !unsafe;
     }

@@ -1,12 +1,13 @@
 // The crowd measured as the experiments measure people (eval/crowd_measures.h), and the trajectory
 // samples it reads (eval/trajectories.h), on hand-made records whose figures follow on paper.
+#include "tauwalk/eval/crowd_measures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "eval/eval_test_util.h"
-#include "tauwalk/eval/crowd_measures.h"
 #include "tauwalk/eval/crowd_reference.h"
 #include "tauwalk/eval/trajectories.h"
 
@@ -33,9 +34,8 @@ TEST(TrajectorySamples, EachActorFromItsFirstRootKeyToItsEnd) {
   const record::RunRecord run =
       MakeRun({Walker("late", 1.0, {0, 0}, {2, 0}), Walker("early", 0.0, {0, 5}, {1, 5})});
   std::vector<TrajectorySample> late, early;
-  ForEachTrajectorySample(run, 10.0, [&](const TrajectorySample& s) {
-    (s.actor == 0 ? late : early).push_back(s);
-  });
+  ForEachTrajectorySample(
+      run, 10.0, [&](const TrajectorySample& s) { (s.actor == 0 ? late : early).push_back(s); });
   ASSERT_EQ(late.size(), 21u);  // t = 1.0 .. 3.0
   EXPECT_NEAR(late.front().t_s, 1.0, kTight);
   EXPECT_NEAR(late.back().t_s, 3.0, kTight);
@@ -43,7 +43,7 @@ TEST(TrajectorySamples, EachActorFromItsFirstRootKeyToItsEnd) {
   EXPECT_NEAR(late[10].velocity.x(), 1.0, kTight);
   EXPECT_NEAR(late[10].velocity.y(), 0.0, kTight);
   EXPECT_EQ(late.back().velocity, Vec2::Zero());  // Stopped at its end.
-  ASSERT_EQ(early.size(), 11u);  // t = 0.0 .. 1.0, then gone.
+  ASSERT_EQ(early.size(), 11u);                   // t = 0.0 .. 1.0, then gone.
   EXPECT_NEAR(early.back().t_s, 1.0, kTight);
 }
 
@@ -127,15 +127,15 @@ TEST(AreaFigures, VoronoiOfALatticeIsItsDensityWhereverTheAreaLies) {
 TEST(AreaFigures, VoronoiCellOfOnePersonAloneIsTheCutOff) {
   // Alone, the cell is the 12-gon of radius 1 m (area 3 m²), wholly inside the 2 m square: the
   // person counts once over the square's 4 m², as the classic count does.
-  const AreaFigures f = VoronoiFigures(Square(2.0), std::vector<Vec2>{{0, 0}},
-                                       std::vector<Vec2>{{0, 0.5}});
+  const AreaFigures f =
+      VoronoiFigures(Square(2.0), std::vector<Vec2>{{0, 0}}, std::vector<Vec2>{{0, 0.5}});
   EXPECT_NEAR(f.density_per_m2, 0.25, 1e-12);
   EXPECT_NEAR(f.speed_mps, 0.5, 1e-12);
   // Half of it in a square whose edge passes through the person.
   const scene::MeasurementArea right{"r", Vec2(1, 0), Vec2(2, 2)};
-  EXPECT_NEAR(VoronoiFigures(right, std::vector<Vec2>{{0, 0}}, std::vector<Vec2>{{0, 0.5}})
-                  .density_per_m2,
-              0.5 / 4.0, 1e-12);
+  EXPECT_NEAR(
+      VoronoiFigures(right, std::vector<Vec2>{{0, 0}}, std::vector<Vec2>{{0, 0.5}}).density_per_m2,
+      0.5 / 4.0, 1e-12);
 }
 
 TEST(AreaMeasure, AveragesOverTheMiddleOfTheTimeItHoldsAnyone) {
@@ -155,9 +155,57 @@ TEST(AreaMeasure, AveragesOverTheMiddleOfTheTimeItHoldsAnyone) {
   // Nobody there: no steady frames.
   scene::Measurements away;
   away.areas.push_back({"far", Vec2(50, 50), Vec2(1, 1)});
-  const AreaMeasure none = MeasureCrowd(MakeRun({Walker("p", 0.0, {-2, 0}, {2, 0})}), away).areas[0];
+  const AreaMeasure none =
+      MeasureCrowd(MakeRun({Walker("p", 0.0, {-2, 0}, {2, 0})}), away).areas[0];
   EXPECT_TRUE(std::isnan(none.steady_from_s));
   EXPECT_EQ(none.frames, 0);
+}
+
+TEST(LaneOrder, CleanLanesGiveOneAndAMixedBandLess) {
+  // A 2 m x 2 m area in four 0.5 m bands across z.
+  const scene::MeasurementArea area = Square(2.0);
+  // Two lanes, each one way: +x in the two bands below z = 0, -x in the two above.
+  const std::vector<Vec2> lanes = {{-0.5, -0.8}, {0.5, -0.8}, {0.0, -0.3}, {-0.6, 0.2}, {0.6, 0.7}};
+  const std::vector<char> ways = {1, 1, 1, 0, 0};
+  const LaneOrderFigures clean = LaneOrder(area, lanes, ways, 0.5);
+  EXPECT_NEAR(clean.order, 1.0, kTight);
+  // Random ways in bands of 2, 1, 1 and 1 people: (1/2 + 1 + 1 + 1) / 4.
+  EXPECT_NEAR(clean.mixed, 3.5 / 4.0, kTight);
+  // One band holding one each way: its square is 0; the others still 1.
+  const std::vector<char> one_mixed = {1, 0, 1, 0, 0};
+  EXPECT_NEAR(LaneOrder(area, lanes, one_mixed, 0.5).order, 3.0 / 4.0, kTight);
+  // Those outside the area do not count; nobody inside gives NaN.
+  const std::vector<Vec2> outside = {{5.0, 0.0}, {0.0, -3.0}};
+  EXPECT_TRUE(std::isnan(LaneOrder(area, outside, std::vector<char>{1, 0}, 0.5).order));
+  EXPECT_TRUE(std::isnan(LaneOrder(area, outside, std::vector<char>{1, 0}, 0.5).mixed));
+}
+
+TEST(AreaMeasure, LaneOrderGoesByWhereEachIsGoing) {
+  // Two walking the same band the opposite ways, and one alone in a band of its own: the shared
+  // band is as mixed as can be (0), the other clean (1), whichever way each happens to move.
+  const auto heading = [](const std::string& name, double t0, Vec2 from, Vec2 to) {
+    record::ActorRecord a = Walker(name, t0, from, to);
+    a.goal = to;
+    return a;
+  };
+  scene::Measurements m;
+  m.areas.push_back(Square(2.0));
+  const CrowdMeasures crowd =
+      MeasureCrowd(MakeRun({heading("east", 0.0, {-3.0, -0.8}, {3.0, -0.8}),
+                            heading("west", 0.0, {3.0, -0.7}, {-3.0, -0.7}),
+                            heading("alone", 0.0, {-3.0, 0.6}, {3.0, 0.6})}),
+                   m);
+  const AreaMeasure& a = crowd.areas[0];
+  ASSERT_GT(a.frames, 0);
+  // All three are inside over the same span: (0 + 1) / 2 at every frame; at random, (1/2 + 1) / 2.
+  EXPECT_NEAR(a.lane_order, 0.5, kTight);
+  EXPECT_NEAR(a.lane_order_mixed, 0.75, kTight);
+  // Both walking east: one clean band more.
+  const CrowdMeasures same = MeasureCrowd(MakeRun({heading("east", 0.0, {-3.0, -0.8}, {3.0, -0.8}),
+                                                   heading("east2", 0.0, {-3.5, -0.7}, {2.5, -0.7}),
+                                                   heading("alone", 0.0, {-3.0, 0.6}, {3.0, 0.6})}),
+                                          m);
+  EXPECT_GT(same.areas[0].lane_order, 0.99);
 }
 
 TEST(CrowdReference, LabDataAndWeidmann) {

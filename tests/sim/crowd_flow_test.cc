@@ -8,6 +8,8 @@
 #include "tauwalk/eval/trajectories.h"
 #include "tauwalk/scene/experiment_scenes.h"
 #include "tauwalk/sim/simulation.h"
+#include "tauwalk/world/obstacle.h"
+#include "tauwalk/world/world.h"
 
 namespace tauwalk::sim {
 namespace {
@@ -22,6 +24,8 @@ struct Outcome {
   double last_arrival_s = 0.0;
   // The deepest two bodies (shoulder discs) ever came into each other, sampled at 10 Hz. [m]
   double deepest_overlap_m = 0.0;
+  // Samples (10 Hz) with a pelvis inside a wall: none, however hard the others press.
+  int in_walls = 0;
 };
 
 Outcome Walk(const scene::SceneDesc& scene, double max_time_s) {
@@ -58,6 +62,9 @@ Outcome Walk(const scene::SceneDesc& scene, double max_time_s) {
     // Those who arrived and left are no longer there.
     const record::ActorRecord& a = run.actors[s.actor];
     if (!(a.reached_goal && s.t_s >= a.time_s)) frame.push_back(s);
+    out.in_walls +=
+        std::any_of(world.obstacles().begin(), world.obstacles().end(),
+                    [&](const world::Obstacle& o) { return world::Contains(o, s.position); });
   });
   measure();
   return out;
@@ -74,16 +81,44 @@ TEST(CrowdFlow, ANarrowDoorEmptiesTheRoom) {
   // Bodies press together in a crush but never pass through one another: shoulder discs overlap by
   // no more than their reach less the bodies' pressed depth (0.46 - 0.8 x 0.28 m, about 0.24 m).
   EXPECT_LT(out.deepest_overlap_m, kPressedOverlapM);
+  EXPECT_EQ(out.in_walls, 0);
+}
+
+// A block of people at `density` walking down a 4 m corridor `length_m` long, filling its first
+// `fill_m` (and, two-way, its last as well, walking back), within 90 s.
+Outcome WalkCorridor(double density, bool two_way, double length_m, double fill_m) {
+  scene::CorridorSpec spec;
+  spec.density = density;
+  spec.two_way = two_way;
+  spec.length_m = length_m;
+  spec.fill_m = fill_m;
+  return Walk(scene::CorridorScene(spec), 90.0);
 }
 
 TEST(CrowdFlow, ADenseCorridorWalksOn) {
-  scene::CorridorSpec spec;
-  spec.density = 2.0;
-  spec.length_m = 20.0;
-  spec.fill_m = 8.0;
-  const Outcome out = Walk(scene::CorridorScene(spec), 90.0);
+  const Outcome out = WalkCorridor(2.0, false, 20.0, 8.0);
   EXPECT_EQ(out.arrived, out.actors);
   EXPECT_LT(out.deepest_overlap_m, kPressedOverlapM);
+  EXPECT_EQ(out.in_walls, 0);
+}
+
+TEST(CrowdFlow, TwoStreamsMeetingHeadOnPassEachOther) {
+  // Two blocks at 0.5 /m² walking at each other: each walker meets the other stream face to face.
+  // Those who stood and waited for one another there waited for ever.
+  const Outcome out = WalkCorridor(0.5, true, 24.0, 8.0);
+  EXPECT_EQ(out.arrived, out.actors);
+  EXPECT_LT(out.deepest_overlap_m, kPressedOverlapM);
+  EXPECT_EQ(out.in_walls, 0);
+}
+
+TEST(CrowdFlow, EveryoneRoundsTheCornerOfRimeaSix) {
+  // Twenty people turning a 2 m corridor's corner (RiMEA test 6): those pressed against the inner
+  // wall set off into it, or stood there for good.
+  scene::RimeaSpec spec;
+  spec.test = 6;
+  const Outcome out = Walk(*scene::RimeaScene(spec), 90.0);
+  EXPECT_EQ(out.arrived, out.actors);
+  EXPECT_EQ(out.in_walls, 0);
 }
 
 }  // namespace

@@ -23,6 +23,8 @@ struct CrowdMeasureConfig {
   // cut-off), so that a person at the edge of a crowd does not own the empty floor. [m] [> 0]
   double cutoff_radius_m = 1.0;
   int cutoff_edges = 12;  // Of that polygon. [>= 3]
+  // Lanes are counted in bands this wide across an area (along z), about a body's width. [m] [> 0]
+  double lane_band_m = 0.5;
 };
 
 // Flow through a measurement line: each person counted once, at its first crossing in the line's
@@ -30,8 +32,8 @@ struct CrowdMeasureConfig {
 struct LineFlow {
   std::string id;
   double length_m = 0.0;
-  int crossings = 0;       // People who crossed in the counted direction.
-  int crossings_back = 0;  // People who crossed the other way (first crossing each).
+  int crossings = 0;            // People who crossed in the counted direction.
+  int crossings_back = 0;       // People who crossed the other way (first crossing each).
   std::vector<double> times_s;  // Of the counted crossings, in order. [s]
   // (N - 1) / (t_last - t_first) over every crossing; NaN below two. [1/s]
   double flow_per_s = 0.0;
@@ -62,10 +64,15 @@ struct AreaMeasure {
   // Voronoi: (1/A) Σ |cell_i ∩ A| / |cell_i|, and the speed field Σ |cell_i ∩ A| v_i over the part
   // of A the cells cover; averaged likewise.
   AreaFigures voronoi;
+  // How far those inside walk in lanes: Rex & Löwen's order parameter (LaneOrder), and what people
+  // mixed at random would give, averaged over the steady frames that hold anyone; NaN when none do.
+  // [0, 1]
+  double lane_order = 0.0;
+  double lane_order_mixed = 0.0;
 };
 
 struct CrowdMeasures {
-  std::vector<LineFlow> lines;    // In the scene's order.
+  std::vector<LineFlow> lines;  // In the scene's order.
   std::vector<AreaMeasure> areas;
   double rate_hz = 0.0, steady_share = 0.0;  // As measured (CrowdMeasureConfig).
 };
@@ -87,6 +94,17 @@ double FlowInWindow(std::span<const double> times, double from_s, double to_s);
 // `velocities` (all of them, inside or not: those outside own cells that reach in).
 AreaFigures ClassicFigures(const scene::MeasurementArea& area, std::span<const Vec2> positions,
                            std::span<const Vec2> velocities);
+// Rex & Löwen's (2007) lane order parameter of one instant: the area cut into bands `band_m` wide
+// across z, Φ = the mean over the bands that hold anyone of ((n₊ − n₋) / (n₊ + n₋))², n₊ and n₋
+// those inside going +x and −x (`heads_plus_x`: by where each is going, not how it happens to
+// move). 1 for clean lanes. `mixed` is what the same people in the same bands would give, their
+// ways drawn at random (each band's 1 / n, averaged likewise). Both NaN when nobody is inside.
+struct LaneOrderFigures {
+  double order = 0.0;
+  double mixed = 0.0;
+};
+LaneOrderFigures LaneOrder(const scene::MeasurementArea& area, std::span<const Vec2> positions,
+                           std::span<const char> heads_plus_x, double band_m);
 AreaFigures VoronoiFigures(const scene::MeasurementArea& area, std::span<const Vec2> positions,
                            std::span<const Vec2> velocities, const CrowdMeasureConfig& config = {});
 

@@ -1,6 +1,6 @@
 // The steering stage of the locomotion layer among other walkers, per actor: the coming step turned
-// and slowed to keep clear of the others (social.h's choice), or a stop to let them by, and the ways
-// out of a knot of people each waiting for the next. Chosen once per footstep.
+// and slowed to keep clear of the others (social.h's choice), or a stop to let them by, and the
+// ways out of a knot of people each waiting for the next. Chosen once per footstep.
 #pragma once
 
 #include <cstdint>
@@ -19,8 +19,13 @@ namespace tauwalk::steering {
 inline constexpr double kWayOutAfterS = 1.0;
 // Packed in a crowd, a walker that has waited this long presses in: bodies give a little. [s]
 inline constexpr double kPressAfterS = 1.0;
-// How far they give: the reach between two bodies pressed together, of their half widths. [fraction]
+// How far they give: the reach between two bodies pressed together, of their half widths.
+// [fraction]
 inline constexpr double kPressedReach = 0.8;
+// A walker kept waiting this long anywhere (among others crossing or coming the other way, or face
+// to face with one as kept waiting as itself) steps as one packed in does (ChooseCrowdStep): with
+// no more room than the step takes. [s]
+inline constexpr double kStepPackedAfterS = 3.0;
 
 // The walker, as the step among others sees it.
 struct StepAmongOthersInput {
