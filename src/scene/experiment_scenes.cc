@@ -116,10 +116,14 @@ void AddCorridorWalls(double length, double width, bool centred, SceneDesc* scen
   scene->obstacles.push_back(WallAlongX("wall_north", 0.0, length, z0 + width + kHalfT));
 }
 
-// A corridor along +x from 0 to `leg1`, `width` wide (z from 0), turning left at its end into a
-// second leg along +z, `leg2` long past the corner square. Returns where leg 2 ends (its z).
+// A corridor along +x from 0 to `leg1`, `width` wide (z from 0), closed at 0 and turning left at
+// its end into a second leg along +z, `leg2` long past the corner square. Returns where leg 2 ends
+// (its z).
 double AddCornerWalls(double leg1, double leg2, double width, SceneDesc* scene) {
   const double end_z = width + leg2;
+  // Closed behind the people: open, the way out of the start and round the outside of the inner
+  // walls was the shorter way to the goals, and the route planner took it.
+  scene->obstacles.push_back(WallAlongZ("wall_start", -kT, width + kT, -kHalfT));
   scene->obstacles.push_back(WallAlongX("wall_outer_south", 0.0, leg1 + width + kT, -kHalfT));
   scene->obstacles.push_back(WallAlongZ("wall_outer_east", -kT, end_z, leg1 + width + kHalfT));
   scene->obstacles.push_back(WallAlongX("wall_inner_north", 0.0, leg1, width + kHalfT));

@@ -2,6 +2,8 @@
 // tauwalk.scene/1: valid, deterministic, round-tripped, and bad measurements reported in place.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -103,6 +105,28 @@ TEST(ExperimentScenes, RimeaVariantsBelongToTheirTest) {
   EXPECT_EQ(Named("rimea-9-two-exits").measurements.lines.size(), 2u);
   EXPECT_EQ(Named("rimea-6").actors.size(), 20u);
   EXPECT_EQ(Named("rimea-15-long").actors.size(), 500u);
+}
+
+TEST(ExperimentScenes, CornerCorridorsAreClosedBehindTheirStarts) {
+  // Open behind the people, RiMEA 6's and 15's corridors had a shorter way to the goals out of the
+  // start and round the outside of the inner walls, and the routes took it.
+  const auto walled = [](const SceneDesc& scene, const Vec2& p) {
+    for (const ObstacleDesc& o : scene.obstacles) {
+      if (std::abs(p.x() - o.center.x()) <= 0.5 * o.size.x() &&
+          std::abs(p.y() - o.center.y()) <= 0.5 * o.size.y()) {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (const char* name : {"rimea-6", "rimea-15"}) {
+    const SceneDesc scene = Named(name);
+    double widest = 0.0;  // The corridor's width: its people start between z = 0 and it.
+    for (const ActorDesc& a : scene.actors) widest = std::max(widest, a.start.y());
+    for (double z = 0.0; z <= widest; z += 0.1) {
+      EXPECT_TRUE(walled(scene, Vec2(-0.15, z))) << name << " open behind its start at z = " << z;
+    }
+  }
 }
 
 TEST(ExperimentScenes, OtherNamesAreNotExperiments) {
