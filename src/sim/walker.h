@@ -165,11 +165,13 @@ class Walker {
   Vec2 RouteTarget(const Vec2& position, double crowding);
   // Whether the walker can walk straight from `from` to `to`, keeping the route's clearance (as a
   // crowd at `crowding` has it) from what the route was planned around.
+  bool StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding);
   // Whether a walker standing at `from`, facing `facing`, can set off along `heading` with its
   // body no more than brushing the planned obstacles, over its first step and the closing step
   // after it.
   bool FirstStepIsClear(const Vec2& from, const Vec2& facing, const Vec2& heading);
-  bool StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding);
+  // The planned obstacles within `radius_m` of `center`, in work_->planned_ids.
+  std::span<const ObstacleId> PlannedWithin(const Vec2& center, double radius_m);
   // The step among the others; false when the walker stands waiting instead.
   bool StepAmongOthers(double t, const record::RootKey& root, Heading& h);
   // The others weighed for the coming step, added to work_->neighbours.

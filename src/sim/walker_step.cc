@@ -175,14 +175,20 @@ Walker::Heading Walker::ChooseHeading(const record::RootKey& root, double crowdi
         h.to_target = RouteTarget(root.position, h.crowding) - root.position;
       }
       const Vec2 wanted = h.to_target.norm() > 1e-6 ? Vec2(h.to_target.normalized()) : h.current;
+      // Right before left, a turn of kFirstStepTurnDeg more each time round; with none clear, the
+      // half turn.
+      const auto clear_facing = [&](const Vec2& direction) {
+        return FirstStepIsClear(root.position, direction, direction);
+      };
+      const double wanted_yaw = DirectionToYaw(wanted);
       Vec2 turned = wanted;
-      for (int i = 1; i <= kFirstStepTurns && !FirstStepIsClear(root.position, turned, turned);
-           ++i) {
-        // Right before left, a turn of kFirstStepTurnDeg more each time round.
-        const double yaw = DirectionToYaw(wanted);
-        const Vec2 right = YawToDirection(yaw - DegToRad(i * kFirstStepTurnDeg));
-        const Vec2 left = YawToDirection(yaw + DegToRad(i * kFirstStepTurnDeg));
-        turned = FirstStepIsClear(root.position, right, right) ? right : left;
+      bool clear = clear_facing(turned);
+      for (int i = 1; i <= kFirstStepTurns && !clear; ++i) {
+        for (const double side : {-1.0, 1.0}) {
+          turned = YawToDirection(wanted_yaw + side * DegToRad(i * kFirstStepTurnDeg));
+          clear = clear_facing(turned);
+          if (clear) break;
+        }
       }
       const double off = WrapAngle(DirectionToYaw(turned) - root.yaw);
       if (FirstStepIsClear(root.position, h.current, turned)) {
@@ -216,23 +222,26 @@ bool Walker::FirstStepIsClear(const Vec2& from, const Vec2& facing, const Vec2& 
   steering::SteeringConfig brushing = setup_.along_route;
   brushing.side_clearance_m = -kBrushingDepth * body_.half_width();
   const double reach = body_.step_length;
-  std::vector<ObstacleId>& planned = work_->planned_ids;
-  world_.QueryDisc(from, reach + body_.half_width() + 1.0, planned);
-  std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
+  const std::span<const ObstacleId> planned = PlannedWithin(from, reach + body_.half_width() + 1.0);
   return steering::PathIsClear(world_, planned, from, chord, reach, body_, brushing) &&
          steering::PathIsClear(world_, planned, from, heading, reach, body_, brushing);
 }
 
 bool Walker::StraightWayIsClear(const Vec2& from, const Vec2& to, double crowding) {
   const steering::SteeringConfig clearance = steering::InCrowd(setup_.along_route, crowding);
-  std::vector<ObstacleId>& planned = work_->planned_ids;
   const Vec2 way = to - from;
   const double length = way.norm();
   if (length < 1e-6) return true;
-  world_.QueryDisc(from + 0.5 * way,
-                   0.5 * length + body_.half_width() + clearance.side_clearance_m + 1.0, planned);
-  std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
+  const std::span<const ObstacleId> planned = PlannedWithin(
+      from + 0.5 * way, 0.5 * length + body_.half_width() + clearance.side_clearance_m + 1.0);
   return steering::PathIsClear(world_, planned, from, way / length, length, body_, clearance);
+}
+
+std::span<const ObstacleId> Walker::PlannedWithin(const Vec2& center, double radius_m) {
+  std::vector<ObstacleId>& planned = work_->planned_ids;
+  world_.QueryDisc(center, radius_m, planned);
+  std::erase_if(planned, [&](ObstacleId id) { return !world_.obstacle(id).planned; });
+  return planned;
 }
 
 void Walker::LetGoPassedObstacles(const record::RootKey& root, const Heading& h) {

@@ -52,14 +52,15 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   // Packed in a crowd, people wait for the one ahead to move on: there is no other way out.
   // Face to face with one coming the other way, though, waiting helps neither: one of them must
   // step aside.
-  bool face_to_face = false;
-  for (const Neighbour& n : neighbours) {
-    const Vec2 p = n.position - walker.self.position;
-    const double reach = walker.self.radius + n.radius;
-    face_to_face = face_to_face || (n.present && n.facing.dot(current) < -kSameWayCosine &&
-                                    p.dot(current) > 0.0 && p.squaredNorm() <= reach * reach);
-  }
-  const bool packed = walker.self.stream >= config.dense_crowding && !face_to_face;
+  const auto face_to_face = [&] {
+    return std::any_of(neighbours.begin(), neighbours.end(), [&](const Neighbour& n) {
+      const Vec2 p = n.position - walker.self.position;
+      const double reach = walker.self.radius + n.radius;
+      return n.present && n.facing.dot(current) < -kSameWayCosine && p.dot(current) > 0.0 &&
+             p.squaredNorm() <= reach * reach;
+    });
+  };
+  const bool packed = walker.self.stream >= config.dense_crowding && !face_to_face();
   if (packed) state.way_out.reset();
   if (!packed && social.stop && walker.standing && state.waiting_since_s >= 0.0 &&
       walker.t_s - state.waiting_since_s >= kWayOutAfterS) {
