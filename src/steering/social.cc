@@ -147,6 +147,9 @@ double DepthRatio(double crowding) {
       std::clamp((crowding - kApartUpToCrowding) / (1.0 - kApartUpToCrowding), 0.0, 1.0);
   return 1.0 - packed * (1.0 - kBodyDepthOverWidth);
 }
+// Lanes in a crowd are this much of two bodies' reach apart (45 cm: Hoogendoorn & Daamen 2005):
+// one whose centre is off a walker's way by less than this is in its lane. [ratio]
+constexpr double kLaneOverReach = 0.5;
 // How far, beyond a step's own length, a crossing walker is looked for. [m]
 constexpr double kCrossingReachM = 2.0;
 // One whose centre is off a walker's line by this much of the two bodies' reach is beside it.
@@ -168,20 +171,19 @@ Vec2 StopPoint(const Neighbour& n) {
 
 // How far a walker can walk along `direction` before its body touches that of a neighbour at `q`
 // facing `facing`; infinity when it never would. Bodies are shallower than they are wide: the two
-// together are taken as an ellipse round the neighbour, `reach` (the sum of the half widths)
-// across its facing and `depth_ratio` of that along it (DepthRatio), so one behind the other come
+// together are taken as an ellipse round the neighbour, `across_m` (the sum of the half widths)
+// across its facing and `along_m` along it (DepthRatio of that), so one behind the other come
 // closer than two side by side. Touching already, any way that does not press further in is free
 // (the bodies slide past each other); one that does has no room. [m]
-double RoomTo(const Vec2& position, const Vec2& direction, double reach, double depth_ratio,
+double RoomTo(const Vec2& position, const Vec2& direction, double across_m, double along_m,
               const Vec2& q, const Vec2& facing) {
   const Vec2 p = q - position;
   const Vec2 u = facing;
   const Vec2 v = LeftOf(facing);
-  const double along_axis = depth_ratio * reach;
-  const double pu = p.dot(u) / along_axis;
-  const double pv = p.dot(v) / reach;
-  const double du = direction.dot(u) / along_axis;
-  const double dv = direction.dot(v) / reach;
+  const double pu = p.dot(u) / along_m;
+  const double pv = p.dot(v) / across_m;
+  const double du = direction.dot(u) / along_m;
+  const double dv = direction.dot(v) / across_m;
   // |p - s d|^2 in the ellipse's scaled frame: a s^2 - 2 b s + c; contact where it is 1.
   const double a = du * du + dv * dv;
   const double b = pu * du + pv * dv;
@@ -195,8 +197,10 @@ double RoomTo(const Vec2& position, const Vec2& direction, double reach, double 
 
 // The room ahead of a walker along a heading.
 struct Room {
-  double now = std::numeric_limits<double>::infinity();  // To the others where they are. [m]
-  // To where they would stand, should they stop as soon as they can. [m]
+  // To the one ahead in its lane, where it is now: the time gap is kept to it. [m]
+  double in_lane = std::numeric_limits<double>::infinity();
+  // To the others, where they would stand should they stop as soon as they can: the step, and the
+  // closing step that could follow, must fit in it. [m]
   double stopped = std::numeric_limits<double>::infinity();
 };
 
@@ -224,12 +228,22 @@ Room RoomAhead(const Vec2& position, const Vec2& direction, double radius, doubl
     // Packed in, two passing the other way turn their shoulders to slide past each other: their
     // bodies come as close as their depths, whichever side.
     const bool oncoming = n.facing.dot(direction) < -kSameWayCosine;
-    const double reach = press * (radius + n.radius) * (oncoming ? depth_ratio : 1.0);
-    const double along_ratio = oncoming ? 1.0 : depth_ratio;
-    room.now =
-        std::min(room.now, RoomTo(position, direction, reach, along_ratio, n.position, n.facing));
-    room.stopped = std::min(
-        room.stopped, RoomTo(position, direction, reach, along_ratio, StopPoint(n), n.facing));
+    const double across = press * (radius + n.radius) * (oncoming ? depth_ratio : 1.0);
+    const double along = across * (oncoming ? 1.0 : depth_ratio);
+    // In lanes about half a body apart (45 cm, overlapping like a zipper: Hoogendoorn & Daamen
+    // 2005), people keep their headway to the one ahead in their own lane; the one ahead in the
+    // next lane, staggered, only has to leave room for the bodies.
+    // Those crossing or coming the other way are kept the time gap from whatever lane they are in.
+    const bool same_way = n.facing.dot(direction) >= kSameWayCosine;
+    const double lane = same_way ? kLaneOverReach : 1.0;
+    room.in_lane = std::min(
+        room.in_lane, RoomTo(position, direction, lane * across, along, n.position, n.facing));
+    // One going the same way from behind (no further along this way than the walker) keeps clear
+    // of it, as a follower does: where that one would stop is its own concern. (Its stop point can
+    // lie beside the walker's way on, in the next lane, as the lanes close up at a door.)
+    if (same_way && (n.position - position).dot(direction) <= 0.0) continue;
+    room.stopped =
+        std::min(room.stopped, RoomTo(position, direction, across, along, StopPoint(n), n.facing));
   }
   return room;
 }
@@ -306,7 +320,7 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
     const Room along_chord = room_along(chord);
     // Turning on from the way it faces, the chord is a way of its own; walking on, the same one.
     const Room along_heading = chord == direction ? along_chord : room_along(direction);
-    const double room_now = std::min(along_chord.now, along_heading.now);
+    const double room_in_lane = std::min(along_chord.in_lane, along_heading.in_lane);
     const double room_stopped = std::min(along_chord.stopped, along_heading.stopped);
     for (const double pace : kCrowdPaces) {
       const double fraction = std::min(pace, self.fastest_fraction);
@@ -319,7 +333,7 @@ SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour
       // The step, and the closing step that could follow it (half of it), must fit in the room
       // ahead along its chord and its heading; and the pace keeps the time gap to the one ahead.
       const double needed = 1.5 * fraction * self.speed * step_s;
-      if (needed > room_stopped || fraction * self.speed * config.time_gap_s > room_now) {
+      if (needed > room_stopped || fraction * self.speed * config.time_gap_s > room_in_lane) {
         continue;
       }
       if (CrossesSomeone(self, chord, fraction * self.speed, step_s, neighbours)) continue;

@@ -11,15 +11,19 @@ constexpr double kHeadingStepDeg = 1.0;
 // Extra room planned beyond the required clearance, so that the arc the root actually follows
 // between two step headings (it turns gradually) does not cut inside it. [m]
 constexpr double kPlanningSlackM = 0.05;
-// The side clearance kept from walls and posts packed in a crowd. [m]
-constexpr double kCrowdSideClearanceM = 0.03;
+// Packed in a crowd, people pass walls and door frames as close as their shoulders let them (the
+// outer lanes of a bottleneck hug its sides: Hoogendoorn & Daamen 2005): no side clearance beyond
+// the planning slack, from the crowding at which people are packed in (SocialConfig::dense_crowding
+// by default) on; less crowded, the clearance shrinks toward it. [m] [fraction]
+constexpr double kCrowdSideClearanceM = 0.0;
+constexpr double kSqueezedFromCrowding = 0.5;
 
 }  // namespace
 
 SteeringConfig InCrowd(const SteeringConfig& config, double crowding) {
   if (crowding <= 0.0) return config;
   SteeringConfig squeezed = config;
-  const double c = std::min(crowding, 1.0);
+  const double c = std::min(crowding / kSqueezedFromCrowding, 1.0);
   squeezed.side_clearance_m = (1.0 - c) * config.side_clearance_m +
                               c * std::min(config.side_clearance_m, kCrowdSideClearanceM);
   return squeezed;
@@ -144,9 +148,9 @@ std::optional<Vec2> KeepClearOfPlanned(const world::World& world, const Vec2& po
   // step, the closing step that may follow it, and the body's reach ahead of its pelvis (a path
   // is checked along its centre line and to its sides only).
   const double next_steps_m = 1.5 * body.step_length + body.half_width() + kPlanningSlackM;
-  const Vec2 next_step = ChooseHeading(world, planned, position, current, heading,
-                                       std::min(look_ahead_m, next_steps_m), body,
-                                       squeezed_config, &clear);
+  const Vec2 next_step =
+      ChooseHeading(world, planned, position, current, heading,
+                    std::min(look_ahead_m, next_steps_m), body, squeezed_config, &clear);
   if (clear) return next_step;
   return std::nullopt;
 }

@@ -84,7 +84,7 @@ TEST(CrowdTest, TheSameBytesOnOneTwoAndThreeThreads) {
   EXPECT_EQ(TraceOf(scene, 3), one);
   // The golden hash of the canonical run: a change to it is a change of behaviour, to be made on
   // purpose (the failure prints the new value).
-  EXPECT_EQ(Fnv1a(one), 0x23c7c4810c429851ULL) << "new hash: 0x" << std::hex << Fnv1a(one);
+  EXPECT_EQ(Fnv1a(one), 0x03ecfaefa65a7a46ULL) << "new hash: 0x" << std::hex << Fnv1a(one);
 }
 
 TEST(CrowdTest, RefusesAThreadCountOutOfRange) {

@@ -55,10 +55,54 @@ TEST(ChooseCrowdStep, FollowsTheOneAheadAtAPaceSetByTheGap) {
   // behind its back (one behind the other, bodies come closer than their width).
   EXPECT_LT(near.speed_fraction, far.speed_fraction);
   EXPECT_LT(close.speed_fraction, near.speed_fraction);
-  const double step_m = close.speed_fraction * 1.35 *
-                        body::StepTimeAtPace(0.53, close.speed_fraction,
-                                             body::kLongestPackedStepTimeS);
+  const double step_m =
+      close.speed_fraction * 1.35 *
+      body::StepTimeAtPace(0.53, close.speed_fraction, body::kLongestPackedStepTimeS);
   EXPECT_LE(1.5 * step_m, 0.6 - 0.6 * 0.46 + 1e-9);
+}
+
+// One walking at `at` along +X at `speed`, whose step ends in `rest_of_step_s`; stopping then, it
+// stands there.
+Neighbour WalkingAt(const Vec2& at, double speed, double rest_of_step_s, double to_go_m = 9.0) {
+  Neighbour n = StandingAt(at, to_go_m);
+  n.velocity = {speed, 0.0};
+  n.stopping = {Leg{n.velocity, rest_of_step_s}, Leg{}};
+  return n;
+}
+
+TEST(ChooseCrowdStep, KeepsItsHeadwayToTheOneAheadInItsLaneOnly) {
+  // Lanes in a bottleneck are about half a body apart, staggered like a zipper: the one ahead in
+  // the walker's own lane sets its pace by the gap, the one as far ahead in the next lane only has
+  // to leave room for the bodies.
+  const SocialConfig config;
+  const auto pace_behind = [&](double lateral_m) {
+    const std::vector<Neighbour> ahead = {WalkingAt({0.7, lateral_m}, 1.0, 0.4)};
+    return ChooseCrowdStep(PackedWalker(), ahead, 0.0, config, kAllClear);
+  };
+  const SocialChoice same_lane = pace_behind(0.05);
+  const SocialChoice next_lane = pace_behind(0.35);
+  ASSERT_FALSE(same_lane.stop);
+  ASSERT_FALSE(next_lane.stop);
+  // The time gap to the one ahead's back, 0.7 m less its depth: no faster than that allows.
+  EXPECT_LE(same_lane.speed_fraction * 1.35 * config.time_gap_s, 0.7 - 0.6 * 0.46 + 1e-9);
+  EXPECT_GT(next_lane.speed_fraction, same_lane.speed_fraction) << next_lane.speed_fraction;
+  // Nor is it held to a time gap from the next lane's body, which its line passes 0.18 m into.
+  EXPECT_GT(next_lane.speed_fraction * 1.35 * config.time_gap_s, 0.7 - 0.18)
+      << next_lane.speed_fraction;
+}
+
+TEST(ChooseCrowdStep, OneComingUpFromBehindDoesNotHoldItUp) {
+  // One a little behind in the next lane, walking faster, would stop ahead of the walker's
+  // shoulder: keeping clear is that one's concern, as a follower's. The same one a little ahead
+  // is in the way of the step and the closing step that could follow it.
+  const SocialConfig config;
+  const std::vector<Neighbour> behind = {WalkingAt({-0.1, 0.35}, 1.3, 0.45)};
+  const SocialChoice c = ChooseCrowdStep(PackedWalker(), behind, 0.0, config, kAllClear);
+  ASSERT_FALSE(c.stop);
+  EXPECT_EQ(c.speed_fraction, 1.0);
+  const std::vector<Neighbour> ahead = {WalkingAt({0.3, 0.35}, 1.3, 0.45)};
+  const SocialChoice held = ChooseCrowdStep(PackedWalker(), ahead, 0.0, config, kAllClear);
+  EXPECT_TRUE(held.stop || held.speed_fraction < 1.0);
 }
 
 TEST(ChooseCrowdStep, StopsWithNoRoomForTheSlowestStep) {

@@ -181,9 +181,10 @@ struct SocialWalker {
 
 // The step of a walker packed in among others: for each heading (as ChooseSocialStep turns them),
 // the fastest pace whose step, and the closing step that could follow, fit in the room ahead
-// (to the others where they stand and where their committed steps take them) and keep
-// SocialConfig::time_gap_s to the one ahead (the collision-free speed model of Tordeux, Chraibi &
-// Seyfried 2016); the heading and pace of least cost (turning, slowing) win. `stop` when no
+// (to the others where they stand and where their committed steps take them; not to where one
+// coming up behind would stop) and keep SocialConfig::time_gap_s to the one ahead in its lane (the
+// collision-free speed model of Tordeux, Chraibi & Seyfried 2016; lanes half a body apart,
+// Hoogendoorn & Daamen 2005); the heading and pace of least cost (turning, slowing) win. `stop` when no
 // heading leaves room for the slowest pace.
 SocialChoice ChooseCrowdStep(const SocialWalker& self, std::span<const Neighbour> neighbours,
                              double max_turn_rad, const SocialConfig& config,

@@ -45,7 +45,8 @@ struct SteeringState {
 };
 
 // `config` for a walker among others, `crowding` (steering::Crowding) in [0, 1]: packed in, people
-// brush past walls and posts; the side clearance shrinks with the crowding to a few centimetres.
+// brush past walls and posts; the side clearance shrinks with the crowding, to nothing beyond the
+// planning slack once well packed.
 SteeringConfig InCrowd(const SteeringConfig& config, double crowding);
 
 // How far the walking line must stay from an obstacle: the body's side plus side_clearance_m for an
