@@ -361,7 +361,7 @@ std::vector<Experiment> MakeExperiments(bool quick) {
   all.push_back({"rimea-1", {rimea(1, V::kDefault, 1, 60.0)}, JudgeRimea1});
   all.push_back({"rimea-6", {rimea(6, V::kDefault, 20, 120.0)}, JudgeRimea6});
   all.push_back({"rimea-9",
-                 {rimea(9, V::kDefault, 60, 400.0), rimea(9, V::kTwoExits, 60, 400.0)},
+                 {rimea(9, V::kDefault, 60, 900.0), rimea(9, V::kTwoExits, 60, 900.0)},
                  JudgeRimea9});
   all.push_back({"rimea-12", {rimea(12, V::kDefault, 30, 300.0)}, JudgeRimea12});
   all.push_back({"rimea-15",

@@ -14,6 +14,20 @@ namespace tauwalk::sim {
 
 // The clearance of the route through gaps too narrow for SimConfig::route_clearance_m. [m]
 constexpr double kTightRouteClearanceM = 0.05;
+// A route this much longer than the straight way is taken the long way round, and one this much
+// shorter through the gaps people squeeze through is taken instead. [m]
+constexpr double kLongWayRoundM = 5.0;
+
+// The straight way from an actor's start through its waypoints to its goal. [m]
+double StraightLength(const scene::ActorDesc& actor) {
+  double length = 0.0;
+  Vec2 from = actor.start;
+  for (const Vec2& w : actor.waypoints) {
+    length += (w - from).norm();
+    from = w;
+  }
+  return length + (actor.goal - from).norm();
+}
 
 struct Crowd::Impl {
   Impl(const SimConfig& run_config, int threads)
@@ -21,7 +35,8 @@ struct Crowd::Impl {
 
   // Actor i's entries in the arrays below.
   WalkerParts Parts(std::size_t i) {
-    return {&setups[i], &motions[i], &routes[i], &verdicts[i], &steerings[i], &gaits[i], &records[i]};
+    return {&setups[i],    &motions[i], &routes[i], &verdicts[i],
+            &steerings[i], &gaits[i],   &records[i]};
   }
   Walker WalkerAt(std::size_t i) { return Walker(Parts(i), *world, config); }
 
@@ -114,11 +129,24 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
                world, impl->navmesh ? &*impl->navmesh : nullptr, impl->config);
   }
   // A door narrower than the route's clearance on both sides closes the first mesh; people still
-  // go through it, closer to its frame.
+  // go through it, closer to its frame. So they do when the first mesh leaves only the long way
+  // round (one of a room's exits closed, the way to it running out of another and back outside).
   const auto unreachable = [&](std::size_t i) { return impl->routes[i].unreachable(); };
+  const auto route_length = [&](std::size_t i) {
+    return impl->routes[i].LeftToGo(scene.actors[i].start);
+  };
+  std::vector<double> long_way(n, 0.0);  // The route's length, for a route the long way round.
   bool any_unreachable = false;
-  for (std::size_t i = 0; i < n; ++i) any_unreachable = any_unreachable || unreachable(i);
-  if (impl->navmesh && any_unreachable) {
+  for (std::size_t i = 0; i < n; ++i) {
+    any_unreachable = any_unreachable || unreachable(i);
+    const double length = route_length(i);
+    if (!unreachable(i) && length > StraightLength(scene.actors[i]) + kLongWayRoundM) {
+      long_way[i] = length;
+    }
+  }
+  const bool any_long_way =
+      std::any_of(long_way.begin(), long_way.end(), [](double l) { return l > 0.0; });
+  if (impl->navmesh && (any_unreachable || any_long_way)) {
     navigation::NavMeshConfig mesh_config = config.navigation;
     mesh_config.agent_radius = widest + kTightRouteClearanceM;
     // Fine enough that the mesh's erosion stays near the radius asked for.
@@ -127,9 +155,15 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
     if (!built.ok()) return built.errors();
     impl->tight_navmesh.emplace(std::move(built).value());
     for (std::size_t i = 0; i < n; ++i) {
-      if (!unreachable(i)) continue;
-      InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i],
-                 bodies[i], world, &*impl->tight_navmesh, impl->config);
+      if (!unreachable(i) && long_way[i] == 0.0) continue;
+      InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i], bodies[i],
+                 world, &*impl->tight_navmesh, impl->config);
+      if (long_way[i] > 0.0 && (unreachable(i) || route_length(i) > long_way[i] - kLongWayRoundM)) {
+        // The tight mesh knows no way much shorter: the long way round it is, with its clearance.
+        InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i],
+                   bodies[i], world, &*impl->navmesh, impl->config);
+        continue;
+      }
       if (unreachable(i)) {
         // Not even so: the goal is walled in. The route to the closest point keeps its clearance.
         InitWalker(impl->Parts(i), ActorId(static_cast<std::uint32_t>(i)), scene.actors[i],
@@ -137,7 +171,7 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
         continue;
       }
       // Such a route passes the frames closer than the first mesh's clearance: the walk may too.
-      impl->setups[i].along_route.side_clearance_m = 0.0;
+      impl->setups[i].along_route.side_clearance_m = -kTightRouteClearanceM;
     }
   }
   impl->crowd.resize(n);
@@ -174,8 +208,9 @@ void Crowd::Step() {
     }
   };
   s.pool.Run(s.motions.size(), advance);
-  s.done = static_cast<std::size_t>(std::count_if(
-      s.motions.begin(), s.motions.end(), [](const WalkerMotion& m) { return m.phase == Phase::kDone; }));
+  s.done = static_cast<std::size_t>(
+      std::count_if(s.motions.begin(), s.motions.end(),
+                    [](const WalkerMotion& m) { return m.phase == Phase::kDone; }));
   s.last_step_t = s.t;
   ++s.tick;
   s.t = static_cast<double>(s.tick) * s.config.dt_s;

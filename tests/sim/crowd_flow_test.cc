@@ -26,6 +26,9 @@ struct Outcome {
   double deepest_overlap_m = 0.0;
   // Samples (10 Hz) with a pelvis inside a wall: none, however hard the others press.
   int in_walls = 0;
+  // The most any actor's planned route is longer than the straight way from its start to its
+  // goal. [m]
+  double longest_detour_m = 0.0;
 };
 
 Outcome Walk(const scene::SceneDesc& scene, double max_time_s) {
@@ -36,6 +39,13 @@ Outcome Walk(const scene::SceneDesc& scene, double max_time_s) {
   Outcome out;
   out.actors = static_cast<int>(run.actors.size());
   for (const record::ActorRecord& a : run.actors) {
+    if (a.route.size() >= 2) {
+      double length = 0.0;
+      for (std::size_t i = 1; i < a.route.size(); ++i)
+        length += (a.route[i] - a.route[i - 1]).norm();
+      out.longest_detour_m =
+          std::max(out.longest_detour_m, length - (a.route.back() - a.route.front()).norm());
+    }
     if (!a.reached_goal) continue;
     ++out.arrived;
     out.last_arrival_s = std::max(out.last_arrival_s, a.time_s);
@@ -118,6 +128,22 @@ TEST(CrowdFlow, EveryoneRoundsTheCornerOfRimeaSix) {
   spec.test = 6;
   const Outcome out = Walk(*scene::RimeaScene(spec), 90.0);
   EXPECT_EQ(out.arrived, out.actors);
+  EXPECT_EQ(out.in_walls, 0);
+}
+
+TEST(CrowdFlow, EveryoneLeavesRimeaNineByTheNearestExit) {
+  // A room with a metre-wide exit in each corner (RiMEA test 9, 60 people): the route's clearance
+  // from the walls closed two of the exits to the first navigation mesh, and half the room walked
+  // out of the others and round the outside.
+  scene::RimeaSpec spec;
+  spec.test = 9;
+  spec.people = 60;
+  const Outcome out = Walk(*scene::RimeaScene(spec), 90.0);
+  EXPECT_EQ(out.arrived, out.actors);
+  // The goals lie 3 m outside the exits: a route through the nearest exit is a few metres longer
+  // than the straight way at most (one along the wall to it, then out); the long way round, out of
+  // another exit and back outside, is 20 m and more.
+  EXPECT_LT(out.longest_detour_m, 5.0);
   EXPECT_EQ(out.in_walls, 0);
 }
 
