@@ -18,17 +18,6 @@ constexpr double kTightRouteClearanceM = 0.05;
 // shorter through the gaps people squeeze through is taken instead. [m]
 constexpr double kLongWayRoundM = 5.0;
 
-// The straight way from an actor's start through its waypoints to its goal. [m]
-double StraightLength(const scene::ActorDesc& actor) {
-  double length = 0.0;
-  Vec2 from = actor.start;
-  for (const Vec2& w : actor.waypoints) {
-    length += (w - from).norm();
-    from = w;
-  }
-  return length + (actor.goal - from).norm();
-}
-
 struct Crowd::Impl {
   Impl(const SimConfig& run_config, int threads)
       : config(run_config), pool(threads), workspaces(static_cast<std::size_t>(pool.threads())) {}
@@ -140,7 +129,7 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
   for (std::size_t i = 0; i < n; ++i) {
     any_unreachable = any_unreachable || unreachable(i);
     const double length = route_length(i);
-    if (!unreachable(i) && length > StraightLength(scene.actors[i]) + kLongWayRoundM) {
+    if (!unreachable(i) && length > StraightPathLength(scene.actors[i]) + kLongWayRoundM) {
       long_way[i] = length;
     }
   }

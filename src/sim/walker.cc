@@ -49,7 +49,8 @@ double PolylineLength(std::span<const Vec2> points) {
   return length;
 }
 
-// From the start through the waypoints to the goal, in straight lines. [m]
+}  // namespace
+
 double StraightPathLength(const scene::ActorDesc& desc) {
   double length = 0.0;
   Vec2 at = desc.start;
@@ -59,8 +60,6 @@ double StraightPathLength(const scene::ActorDesc& desc) {
   }
   return length + (desc.goal - at).norm();
 }
-
-}  // namespace
 
 Workspace::Workspace() {
   percepts.reserve(16);
@@ -191,12 +190,12 @@ steering::Neighbour Walker::View(double t) const {
   } else {
     // The closing step carries the pelvis on over what the leading foot lands ahead of it.
     const Vec2 end_heading = YawToDirection(m_.segment_end_yaw);
-    const double lead = record_.footsteps.empty()
-                            ? kLandingReachSteps * body_.step_length
-                            : (record_.footsteps.back().to - m_.segment_end_position).dot(end_heading);
+    const double lead =
+        record_.footsteps.empty()
+            ? kLandingReachSteps * body_.step_length
+            : (record_.footsteps.back().to - m_.segment_end_position).dot(end_heading);
     const double closing_speed = std::max(lead, 0.0) / body_.step_time;
-    n.stopping[1] = steering::Leg{closing_speed * end_heading,
-                                  step_left + body_.step_time};
+    n.stopping[1] = steering::Leg{closing_speed * end_heading, step_left + body_.step_time};
   }
   n.heading_on = n.stopping;
   const Vec2 way_on = route_.WayOn(m_.segment_end_position);
@@ -242,11 +241,10 @@ void Walker::Perceive(double t, double dt) {
   perception::Eye before = now;
   before.position = RootAtTime(t - dt).position;
   // Perceived through the corridor the feet walk: that gives the depth a crossing step must clear.
-  perception::PerceiveAll(world_, before, now, dt, gait::CrossingTracker::FeetCorridorHalfWidth(body_),
-                          config_.perception, work_->percepts, work_->ids, setup_.perceived,
-                          setup_.perceived_within_m);
-  verdicts_.Decide(work_->percepts, body_, setup_.limits, config_.affordance, t,
-                   record_.decisions);
+  perception::PerceiveAll(world_, before, now, dt,
+                          gait::CrossingTracker::FeetCorridorHalfWidth(body_), config_.perception,
+                          work_->percepts, work_->ids, setup_.perceived, setup_.perceived_within_m);
+  verdicts_.Decide(work_->percepts, body_, setup_.limits, config_.affordance, t, record_.decisions);
 }
 
 void Walker::Start(double t) {

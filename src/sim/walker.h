@@ -112,6 +112,9 @@ struct Workspace {
   std::vector<steering::Neighbour> neighbours;
 };
 
+// From the start through the waypoints to the goal, in straight lines. [m]
+double StraightPathLength(const scene::ActorDesc& desc);
+
 // Fills one actor's parts at the start of its walk: its setup, its route (planned on `navmesh`,
 // or straight lines between the waypoints without one), its record's room.
 void InitWalker(const WalkerParts& parts, ActorId id, const scene::ActorDesc& desc,
