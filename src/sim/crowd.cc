@@ -159,7 +159,10 @@ Result<Crowd> Crowd::Create(const scene::SceneDesc& scene, const world::World& w
                    bodies[i], world, &*impl->navmesh, impl->config);
         continue;
       }
-      // Such a route passes the frames closer than the first mesh's clearance: the walk may too.
+      // Such a route passes the frames closer than the first mesh's clearance: the walk may too,
+      // as close as the tight mesh lets the widest body (its corners are that far from a frame,
+      // and the chord from one to the next round the frame cuts inside that: at the frame, the
+      // corner after would never come into view).
       impl->setups[i].along_route.side_clearance_m = -kTightRouteClearanceM;
     }
   }
