@@ -62,8 +62,7 @@ OthersStep StepAmongOthers(SteeringState& state, const StepAmongOthersInput& wal
   };
   const bool packed = walker.self.stream >= config.dense_crowding && !face_to_face();
   if (packed) state.way_out.reset();
-  if (!packed && social.stop && walker.standing && state.waiting_since_s >= 0.0 &&
-      walker.t_s - state.waiting_since_s >= kWayOutAfterS) {
+  if (!packed && social.stop && walker.standing && waited_s >= kWayOutAfterS) {
     const SocialChoice way_out = choose(walker.heading, true, 1.0);
     if (!way_out.stop) {
       step.took_way_out = true;
